@@ -1,0 +1,182 @@
+// Dynamic-programming throughput: value iteration and iterative policy evaluation.
+//
+// Problems: the N×N open gridworld (4 actions, −1 per step, absorbing goal; N = 100, 300, 1000)
+// and a random MDP (S = 10^5, A = 4, 5 successors per pair), both at γ = 0.99.
+// Counters: `backups/s` = state-action backups per second (pairs × sweeps / time); for the
+// solve benchmarks also the sweeps and policy-iteration rounds to convergence.
+//
+//   cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
+//   cmake --build build/release --target bench-dp && build/release/bin/bench-dp
+//
+// The peer (AI-Toolbox's sparse ValueIteration on the same gridworld, γ = 0.99, tolerance 1e-6,
+// one thread, measured on this machine): 5.2e8 backups/s, 199 sweeps and 15 ms for N = 100,
+// 599 sweeps and 0.42 s for N = 300.
+#include <map>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "mdp/gridworlds.hpp"
+#include "mdp/policy.hpp"
+#include "mdp/random_mdp.hpp"
+#include "tabular/policy_evaluation.hpp"
+#include "tabular/policy_iteration.hpp"
+#include "tabular/value_iteration.hpp"
+
+namespace {
+
+using rl::mdp::FiniteMdp;
+using rl::mdp::TabularPolicy;
+using rl::tabular::EvaluationMethod;
+using rl::tabular::InitialValues;
+using rl::tabular::StateOrder;
+using rl::tabular::SweepMode;
+
+constexpr double kGamma = 0.99;
+constexpr double kTolerance = 1e-6;
+
+// Models are built once per process (N = 1000 takes about a second).
+const FiniteMdp& gridworld(int n) {
+  static std::map<int, std::unique_ptr<FiniteMdp>> cache;
+  auto& slot = cache[n];
+  if (!slot) slot = std::make_unique<FiniteMdp>(rl::mdp::open_gridworld(n));
+  return *slot;
+}
+
+const FiniteMdp& random_model() {
+  static const FiniteMdp mdp = rl::mdp::random_mdp(
+      {.states = 100'000, .actions = 4, .branching = 5, .seed = 1, .gamma = kGamma});
+  return mdp;
+}
+
+void set_rate(benchmark::State& state, long long backups_per_iteration) {
+  state.counters["backups/s"] = benchmark::Counter(
+      static_cast<double>(backups_per_iteration) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+
+// --- One sweep at a time: the raw throughput of the inner loop. -----------------------------
+
+void value_iteration_sweeps(benchmark::State& state, const FiniteMdp& mdp, int threads,
+                            SweepMode mode) {
+  rl::tabular::ValueIteration vi(
+      mdp, {.gamma = kGamma, .mode = mode, .order = StateOrder::Index, .threads = threads});
+  for (auto _ : state) benchmark::DoNotOptimize(vi.sweep());
+  set_rate(state, vi.backups_per_sweep());
+}
+
+void evaluation_sweeps(benchmark::State& state, const FiniteMdp& mdp, int threads) {
+  rl::tabular::IterativePolicyEvaluation evaluation(mdp, TabularPolicy::uniform(mdp),
+                                                    {.gamma = kGamma, .threads = threads});
+  for (auto _ : state) benchmark::DoNotOptimize(evaluation.sweep());
+  set_rate(state, evaluation.backups_per_sweep());
+}
+
+void BM_ValueIterationSweep_Grid(benchmark::State& state) {
+  value_iteration_sweeps(state, gridworld(static_cast<int>(state.range(0))),
+                         static_cast<int>(state.range(1)), SweepMode::Synchronous);
+}
+void BM_ValueIterationSweepInPlace_Grid(benchmark::State& state) {
+  value_iteration_sweeps(state, gridworld(static_cast<int>(state.range(0))), 1, SweepMode::InPlace);
+}
+void BM_EvaluationSweep_Grid(benchmark::State& state) {
+  evaluation_sweeps(state, gridworld(static_cast<int>(state.range(0))),
+                    static_cast<int>(state.range(1)));
+}
+void BM_ValueIterationSweep_Random(benchmark::State& state) {
+  value_iteration_sweeps(state, random_model(), static_cast<int>(state.range(0)),
+                         SweepMode::Synchronous);
+}
+void BM_EvaluationSweep_Random(benchmark::State& state) {
+  evaluation_sweeps(state, random_model(), static_cast<int>(state.range(0)));
+}
+
+BENCHMARK(BM_ValueIterationSweep_Grid)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{100, 300, 1000}, {1, 2}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+BENCHMARK(BM_ValueIterationSweepInPlace_Grid)
+    ->ArgNames({"N"})
+    ->Args({100})
+    ->Args({300})
+    ->Args({1000})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EvaluationSweep_Grid)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{100, 300, 1000}, {1, 2}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+BENCHMARK(BM_ValueIterationSweep_Random)
+    ->ArgNames({"threads"})
+    ->Args({1})
+    ->Args({2})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+BENCHMARK(BM_EvaluationSweep_Random)
+    ->ArgNames({"threads"})
+    ->Args({1})
+    ->Args({2})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// --- Time to solution, everything included (packing, sweeps, greedy policy). ---------------
+
+// mode 0: synchronous, 1 thread, V₀ = 0 (the peer's setting); 1: the same on 2 threads;
+// 2: in place, backwards from the goal, from the lower bound V₀ = min r / (1 − γ).
+void BM_ValueIterationSolve_Grid(benchmark::State& state) {
+  const FiniteMdp& mdp = gridworld(static_cast<int>(state.range(0)));
+  const int mode = static_cast<int>(state.range(1));
+  const rl::tabular::ValueIterationOptions options{
+      .gamma = kGamma,
+      .theta = kTolerance,
+      .mode = mode == 2 ? SweepMode::InPlace : SweepMode::Synchronous,
+      .order = mode == 2 ? StateOrder::BackwardFromTerminals : StateOrder::Index,
+      .initial = mode == 2 ? InitialValues::LowerBound : InitialValues::Zero,
+      .threads = mode == 1 ? 2 : 1};
+  int sweeps = 0;
+  long long backups = 0;
+  for (auto _ : state) {
+    const rl::tabular::ValueIterationResult r = rl::tabular::value_iteration(mdp, options);
+    sweeps = r.sweeps;
+    backups = r.backups_per_sweep * r.sweeps;
+    if (!r.converged) state.SkipWithError("value iteration did not converge");
+  }
+  state.counters["sweeps"] = sweeps;
+  set_rate(state, backups);
+}
+BENCHMARK(BM_ValueIterationSolve_Grid)
+    ->ArgNames({"N", "mode"})
+    ->ArgsProduct({{100, 300}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// evaluation 0: exact (sparse LU); 1: iterative, in place, backwards from the goal.
+void BM_PolicyIterationSolve_Grid(benchmark::State& state) {
+  const FiniteMdp& mdp = gridworld(static_cast<int>(state.range(0)));
+  const bool exact = state.range(1) == 0;
+  const rl::tabular::PolicyIterationOptions options{
+      .gamma = kGamma,
+      .evaluation = exact ? EvaluationMethod::Exact : EvaluationMethod::Iterative,
+      .theta = kTolerance,
+      .mode = SweepMode::InPlace,
+      .order = StateOrder::BackwardFromTerminals};
+  int iterations = 0;
+  int sweeps = 0;
+  for (auto _ : state) {
+    const rl::tabular::PolicyIterationResult r = rl::tabular::policy_iteration(mdp, options);
+    iterations = r.iterations;
+    sweeps = 0;
+    for (int s : r.sweeps_per_iteration) sweeps += s;
+    if (!r.converged) state.SkipWithError("policy iteration did not converge");
+  }
+  state.counters["iterations"] = iterations;
+  state.counters["sweeps"] = sweeps;
+}
+BENCHMARK(BM_PolicyIterationSolve_Grid)
+    ->ArgNames({"N", "iterative"})
+    ->ArgsProduct({{100, 300}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace

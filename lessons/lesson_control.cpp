@@ -1,0 +1,774 @@
+// lesson-control: TD control (Sutton & Barto §6.4–6.7, 7.2, 12.7, 12.10).
+//
+// Sections: SARSA on the windy gridworld, episodes against time steps (Figure 6.3) and the learned
+// path; SARSA, Q-learning and Expected SARSA on cliff walking, sum of rewards per episode
+// (Figure 6.4) and the learned paths; Q-learning against Double Q-learning on the
+// maximization-bias MDP, % "left" actions (Figure 6.5). With --map FILE, the learner chosen by
+// --method runs on that map instead.
+//
+// Averaged experiments run on --threads threads. Run r of a curve draws from its own stream
+// derive_seed(derive_seed(seed, curve), r), and the per-run results are summed in run order, so
+// the numbers do not depend on the thread count.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/mdp_view.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/grid.hpp"
+#include "lessons/text/table.hpp"
+#include "mdp/gridworld_map.hpp"
+#include "mdp/gridworlds.hpp"
+#include "mdp/maximization_bias.hpp"
+#include "mdp/mdp_environment.hpp"
+#include "mdp/rng.hpp"
+#include "tabular/double_q_learning.hpp"
+#include "tabular/episode_loop.hpp"
+#include "tabular/expected_sarsa.hpp"
+#include "tabular/n_step_sarsa.hpp"
+#include "tabular/q_learning.hpp"
+#include "tabular/sarsa.hpp"
+#include "tabular/sarsa_lambda.hpp"
+#include "tabular/thread_team.hpp"
+#include "tabular/update_trace.hpp"
+#include "tabular/watkins_q_lambda.hpp"
+
+namespace {
+
+using rl::Action;
+using rl::Rng;
+using rl::State;
+using rl::mdp::ActionValues;
+using rl::mdp::FiniteMdp;
+using rl::tabular::EpisodeStats;
+using rl::tabular::StepInfo;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Settings {
+  int episodes = 0;       // 0: each figure's own (170, 500, 300; 500 with --map)
+  int runs = 0;           // 0: 100 for Figure 6.4, 10 with --map
+  int bias_runs = 10000;  // runs of Figure 6.5
+  double alpha = kNaN;    // NaN: each figure's own (0.5; 0.1 for Figure 6.5)
+  double epsilon = kNaN;  // NaN: 0.1
+  double gamma = kNaN;    // NaN: the problem's own (1; the map's gamma)
+  std::string map_file;   // --map FILE: run --method on this map
+  std::string method = "sarsa";
+  int n = 4;            // n-step SARSA
+  double lambda = 0.9;  // SARSA(λ), Q(λ)
+  int threads = 2;
+};
+
+// Curves, numbered for their random streams.
+enum Curve : std::uint64_t { kWindy = 1, kCliff = 10, kBias = 20, kMap = 30 };
+
+double or_default(double value, double fallback) {
+  return std::isnan(value) ? fallback : value;
+}
+int or_default(int value, int fallback) {
+  return value > 0 ? value : fallback;
+}
+
+std::string number(double x) {
+  return fmt::format("{:g}", x);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+
+// run(r) for r = 0 .. runs−1 on `threads` threads; the results in run order.
+template <class Result>
+std::vector<Result> for_each_run(int runs, int threads, const std::function<Result(int)>& run) {
+  std::vector<Result> results(static_cast<std::size_t>(runs));
+  rl::tabular::ThreadTeam team(std::max(1, std::min(threads, runs)));
+  const int parts = team.size();
+  team.run([&](int part) {
+    for (int r = part; r < runs; r += parts) results[static_cast<std::size_t>(r)] = run(r);
+  });
+  return results;
+}
+
+// The mean over runs of per-episode numbers, in run order.
+std::vector<double> mean_of(const std::vector<std::vector<double>>& per_run) {
+  std::vector<double> mean(per_run.front().size(), 0.0);
+  for (const std::vector<double>& run : per_run) {
+    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += run[i];
+  }
+  for (double& m : mean) m /= static_cast<double>(per_run.size());
+  return mean;
+}
+
+// Mean of y over a centred window of `width` points (shorter at the ends).
+std::vector<double> smooth(const std::vector<double>& y, int width) {
+  std::vector<double> out(y.size());
+  const int n = static_cast<int>(y.size());
+  for (int i = 0; i < n; ++i) {
+    const int lo = std::max(0, i - width / 2);
+    const int hi = std::min(n, lo + width);
+    double sum = 0.0;
+    for (int j = lo; j < hi; ++j) sum += y[static_cast<std::size_t>(j)];
+    out[static_cast<std::size_t>(i)] = sum / (hi - lo);
+  }
+  return out;
+}
+
+double mean_of_range(const std::vector<double>& y, std::size_t from, std::size_t to) {
+  double sum = 0.0;
+  for (std::size_t i = from; i < to; ++i) sum += y[i];
+  return sum / static_cast<double>(to - from);
+}
+
+// The arrow of a move action ("up" → ↑ / ^), or the action's name.
+std::string action_label(const FiniteMdp& mdp, Action a, const rl::cli::Output& out) {
+  switch (rl::cli::direction_of(mdp.action_name(a))) {
+    case rl::text::kUp:
+      return out.glyph("\u2191", "^");
+    case rl::text::kDown:
+      return out.glyph("\u2193", "v");
+    case rl::text::kLeft:
+      return out.glyph("\u2190", "<");
+    case rl::text::kRight:
+      return out.glyph("\u2192", ">");
+    case rl::text::kUpLeft:
+      return out.glyph("\u2196", "q");
+    case rl::text::kUpRight:
+      return out.glyph("\u2197", "e");
+    case rl::text::kDownLeft:
+      return out.glyph("\u2199", "z");
+    case rl::text::kDownRight:
+      return out.glyph("\u2198", "c");
+    case rl::text::kStay:
+      return "o";
+    default:
+      return mdp.action_name(a);
+  }
+}
+
+rl::tabular::TraceLabels trace_labels(const FiniteMdp& mdp, const rl::cli::Output& out) {
+  return {.state = [](State s) { return std::to_string(s); },
+          .action = [&mdp, &out](Action a) { return action_label(mdp, a, out); },
+          .unicode = out.style().unicode,
+          .precision = 2};
+}
+
+// max_a Q(s, a) over the legal actions (0 for terminal states).
+rl::mdp::Values state_values(const FiniteMdp& mdp, const ActionValues& q) {
+  rl::mdp::Values v = rl::mdp::Values::Zero(mdp.num_states());
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    const auto legal = mdp.legal_actions(s);
+    if (legal.empty()) continue;
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Action a : legal) best = std::max(best, q(s, a));
+    v(s) = best;
+  }
+  return v;
+}
+
+// One greedy episode with respect to q (ties: the first action), at most max_steps steps.
+struct Path {
+  std::vector<State> states;
+  std::vector<Action> actions;
+  double total_reward = 0.0;
+  bool reached_terminal = false;
+};
+
+Path greedy_path(const FiniteMdp& mdp, const ActionValues& q, std::uint64_t seed, int max_steps) {
+  rl::mdp::MdpEnvironment env(mdp);
+  Rng rng = rl::make_rng(seed);
+  Path path;
+  State s = env.reset(rng);
+  for (int t = 0; t < max_steps; ++t) {
+    const auto legal = mdp.legal_actions(s);
+    Action best = legal.front();
+    for (const Action a : legal) {
+      if (q(s, a) > q(s, best)) best = a;
+    }
+    path.states.push_back(s);
+    path.actions.push_back(best);
+    const rl::mdp::StepResult r = env.step(best, rng);
+    path.total_reward += r.reward;
+    s = r.next;
+    if (r.terminated) {
+      path.reached_terminal = true;
+      break;
+    }
+  }
+  return path;
+}
+
+// The path drawn as the arrows of the actions it takes, on an otherwise empty grid.
+std::string render_path(const FiniteMdp& mdp, const Path& path, const std::string& title,
+                        const rl::cli::Output& out) {
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  std::vector<std::uint16_t> arrows(static_cast<std::size_t>(shape.rows * shape.cols), 0);
+  const auto& layout = *mdp.grid();
+  for (std::size_t i = 0; i < path.states.size(); ++i) {
+    const int cell = layout.state_cell[static_cast<std::size_t>(path.states[i])];
+    if (cell >= 0) {
+      arrows[static_cast<std::size_t>(cell)] |=
+          rl::cli::direction_of(mdp.action_name(path.actions[i]));
+    }
+  }
+  return rl::text::render_policy_grid(shape, arrows, title, out.style());
+}
+
+std::string path_summary(const Path& path, int max_steps) {
+  if (!path.reached_terminal) {
+    return fmt::format("does not reach a terminal state within {} steps", max_steps);
+  }
+  return fmt::format("{} steps, return {}", path.states.size(), number(path.total_reward));
+}
+
+// Prints blocks side by side, as many on a line as fit in 100 columns.
+void print_blocks(rl::cli::Output& out, const std::vector<std::string>& blocks) {
+  auto width_of = [](const std::string& block) {
+    int width = 0;
+    for (std::size_t at = 0, nl; at < block.size(); at = nl + 1) {
+      nl = block.find('\n', at);
+      if (nl == std::string::npos) nl = block.size();
+      width = std::max(width, rl::text::display_width(block.substr(at, nl - at)));
+    }
+    return width;
+  };
+  std::vector<std::string> line;
+  int width = 0;
+  for (const std::string& block : blocks) {
+    const int w = width_of(block);
+    if (!line.empty() && width + 3 + w > 100) {
+      out.print(rl::text::side_by_side(line, 3));
+      out.line();
+      out.line();
+      line.clear();
+      width = 0;
+    }
+    width += (line.empty() ? 0 : 3) + w;
+    line.push_back(block);
+  }
+  if (!line.empty()) out.print(rl::text::side_by_side(line, 3));
+  out.line();
+  out.line();
+}
+
+// The greedy arrows of q, with ties shown as several arrows, except where every action ties (a
+// state never visited keeps Q_0 everywhere): those cells stay blank.
+std::vector<std::uint16_t> learned_arrows(const FiniteMdp& mdp, const ActionValues& q) {
+  std::vector<std::uint16_t> arrows = rl::cli::greedy_arrows(mdp, q);
+  const auto& layout = *mdp.grid();
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    const auto legal = mdp.legal_actions(s);
+    const int cell = layout.state_cell[static_cast<std::size_t>(s)];
+    if (legal.size() < 2 || cell < 0) continue;
+    bool all_tie = true;
+    for (const Action a : legal) all_tie = all_tie && q(s, a) == q(s, legal.front());
+    if (all_tie) arrows[static_cast<std::size_t>(cell)] = 0;
+  }
+  return arrows;
+}
+
+// The learned values (max_a Q) and greedy arrows of q, side by side.
+void print_q(rl::cli::Output& out, const FiniteMdp& mdp, const ActionValues& q,
+             const std::string& what) {
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  const rl::mdp::Values v = state_values(mdp, q);
+  const int precision = v.cwiseAbs().maxCoeff() >= 10.0 ? 0 : 1;
+  print_blocks(
+      out, {rl::text::render_value_grid(shape, rl::cli::values_on_grid(mdp, v),
+                                        {.title = "max_a Q(s,a), " + what, .precision = precision},
+                                        out.style()),
+            rl::text::render_policy_grid(shape, learned_arrows(mdp, q),
+                                         "greedy w.r.t. Q (blank: all tie)", out.style())});
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 6.3: SARSA on the windy gridworld
+
+void print_windy(rl::cli::Output& out, const Settings& s) {
+  const FiniteMdp mdp = rl::mdp::windy_gridworld();
+  const double alpha = or_default(s.alpha, 0.5);
+  const double epsilon = or_default(s.epsilon, 0.1);
+  const double gamma = or_default(s.gamma, mdp.gamma());
+  const int episodes = or_default(s.episodes, 170);
+  out.heading("SARSA on the windy gridworld - Sutton & Barto, Example 6.5 / Figure 6.3",
+              fmt::format("7x10 grid, start S, goal G, upward wind 0 0 0 1 1 1 2 2 1 0 by column, "
+                          "-1 per step\nalpha = {}, epsilon = {}, gamma = {}, Q_0 = 0, one run "
+                          "of {} episodes",
+                          number(alpha), number(epsilon), number(gamma), episodes));
+  out.formula("Q(S,A) <- Q(S,A) + alpha [ R + gamma Q(S',A') - Q(S,A) ]      (6.7)");
+
+  rl::mdp::MdpEnvironment env(mdp);
+  rl::tabular::Sarsa agent(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
+  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kWindy));
+  const rl::tabular::TraceLabels labels = trace_labels(mdp, out);
+  std::vector<double> time_steps = {0.0};  // the curve starts at (0, 0) as in the book
+  std::vector<double> episode_number = {0.0};
+  long long total = 0;
+  int last_steps = 0;
+  const rl::tabular::EpisodeOptions limit{.max_steps = 100000};
+  for (int e = 0; e < episodes; ++e) {
+    EpisodeStats stats;
+    if (out.trace()) {
+      stats = rl::tabular::run_episode(
+          env, agent, rng,
+          {.on_step =
+               [&](const StepInfo& i) {
+                 out.line(fmt::format("  ep {:>3} t {:>4}  {}", e + 1, i.step,
+                                      rl::tabular::format_update(i.update, labels)));
+               }},
+          limit, e);
+    } else {
+      stats = rl::tabular::run_episode(env, agent, rng, limit);
+    }
+    total += stats.steps;
+    last_steps = stats.steps;
+    time_steps.push_back(static_cast<double>(total));
+    episode_number.push_back(e + 1);
+    if (out.options().step) {
+      out.line(fmt::format("episode {}: {} steps (total {})", e + 1, stats.steps, total));
+      print_q(out, mdp, agent.q(), fmt::format("after episode {}", e + 1));
+      out.pause(fmt::format("episode {}", e + 1));
+    }
+  }
+  out.chart({{.name = "SARSA", .y = episode_number, .x = time_steps}},
+            {.title = "Figure 6.3: episodes completed against time steps",
+             .x_label = "time steps",
+             .y_label = "episodes",
+             .width = 96,
+             .height = 14});
+
+  const Path path = greedy_path(mdp, agent.q(), rl::derive_seed(out.seed(), kWindy + 1), 1000);
+  print_q(out, mdp, agent.q(), fmt::format("after {} episodes", episodes));
+  print_blocks(out, {render_path(mdp, path, "the greedy path", out)});
+  out.line(fmt::format("  greedy path: {} (the shortest path takes 15 steps)",
+                       path_summary(path, 1000)));
+  out.line(fmt::format("  last episode: {} steps, exploring with epsilon = {}", last_steps,
+                       number(epsilon)));
+  out.notice(
+      "the first episode takes thousands of steps: with Q_0 = 0 every -1 makes the tried "
+      "actions look worse than the untried ones, so SARSA sweeps the grid before it reaches G. "
+      "After that the slope of the curve steepens to about one episode per 17 steps: the greedy "
+      "path comes close to the shortest one (15 steps), which lets the wind carry the agent up "
+      "and around, and the epsilon-greedy behaviour adds a few exploratory steps per episode. "
+      "Monte Carlo methods "
+      "would struggle here: an episode that never ends teaches them nothing, while SARSA learns "
+      "during the episode that the policy is bad and switches.");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 6.4: SARSA, Q-learning and Expected SARSA on cliff walking
+
+struct CliffRun {
+  std::vector<double> rewards;  // sum of rewards of each episode
+  ActionValues q;               // the final Q (kept for run 0 only)
+};
+
+template <class Learner, class Options>
+CliffRun cliff_run(const FiniteMdp& mdp, Options options, int episodes, std::uint64_t stream,
+                   int run) {
+  rl::mdp::MdpEnvironment env(mdp);
+  Learner agent(env, options);
+  Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(run));
+  CliffRun result;
+  result.rewards.reserve(static_cast<std::size_t>(episodes));
+  for (int e = 0; e < episodes; ++e) {
+    result.rewards.push_back(rl::tabular::run_episode(env, agent, rng).total_reward);
+  }
+  if (run == 0) result.q = agent.q();
+  return result;
+}
+
+void print_cliff(rl::cli::Output& out, const Settings& s) {
+  const FiniteMdp mdp = rl::mdp::cliff_walking();
+  const double alpha = or_default(s.alpha, 0.5);
+  const double epsilon = or_default(s.epsilon, 0.1);
+  const double gamma = or_default(s.gamma, mdp.gamma());
+  const int episodes = or_default(s.episodes, 500);
+  const int runs = or_default(s.runs, out.quick() ? 10 : 100);
+  out.heading(
+      "SARSA, Q-learning and Expected SARSA on cliff walking - Sutton & Barto, Example 6.6 / "
+      "Figure 6.4",
+      fmt::format("4x12 grid, -1 per step, -100 for stepping into the cliff C (and back to S)\n"
+                  "alpha = {}, epsilon = {}, gamma = {}, Q_0 = 0, {} runs x {} episodes",
+                  number(alpha), number(epsilon), number(gamma), runs, episodes));
+  out.formula(
+      "SARSA:           target = R + gamma Q(S',A')                              (6.7)\n"
+      "    Q-learning:      target = R + gamma max_a Q(S',a)                          (6.8)\n"
+      "    Expected SARSA:  target = R + gamma sum_a pi(a|S') Q(S',a)                 (6.9)");
+
+  struct Method {
+    std::string name;
+    std::function<CliffRun(int)> run;
+  };
+  const std::uint64_t base = rl::derive_seed(out.seed(), kCliff);
+  const std::vector<Method> methods = {
+      {"SARSA",
+       [&](int r) {
+         return cliff_run<rl::tabular::Sarsa>(
+             mdp, rl::tabular::SarsaOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
+             episodes, rl::derive_seed(base, 0), r);
+       }},
+      {"Q-learning",
+       [&](int r) {
+         return cliff_run<rl::tabular::QLearning>(
+             mdp, rl::tabular::QLearningOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
+             episodes, rl::derive_seed(base, 1), r);
+       }},
+      {"Expected SARSA", [&](int r) {
+         return cliff_run<rl::tabular::ExpectedSarsa>(
+             mdp,
+             rl::tabular::ExpectedSarsaOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
+             episodes, rl::derive_seed(base, 2), r);
+       }}};
+
+  std::vector<rl::text::Series> series;
+  rl::text::Table table;
+  table.title = "Sum of rewards per episode (mean over runs)";
+  table.row_label_header = "method";
+  table.columns = {"episodes 1-" + std::to_string(episodes),
+                   fmt::format("last {}", std::min(100, episodes)), "greedy path (run 1)"};
+  table.precision = {1, 1};
+  std::vector<Path> paths;
+  const int max_path = 200;
+  for (const Method& m : methods) {
+    const std::vector<CliffRun> results = for_each_run<CliffRun>(runs, s.threads, m.run);
+    std::vector<std::vector<double>> rewards;
+    for (const CliffRun& r : results) rewards.push_back(r.rewards);
+    const std::vector<double> mean = mean_of(rewards);
+    series.push_back({.name = m.name, .y = smooth(mean, 10), .x = {}});
+    const std::size_t n = mean.size();
+    paths.push_back(greedy_path(mdp, results.front().q, 1, max_path));
+    table.add_row(m.name, {mean_of_range(mean, 0, n),
+                           mean_of_range(mean, n - std::min<std::size_t>(100, n), n),
+                           path_summary(paths.back(), max_path)});
+  }
+  out.chart(series, {.title = "Figure 6.4: sum of rewards during episode (mean over runs, "
+                              "smoothed over 10 episodes)",
+                     .x_label = "episodes",
+                     .y_label = "",
+                     .width = 96,
+                     .height = 14,
+                     .y_min = -100.0,
+                     .y_max = 0.0});
+  out.table(table);
+  print_blocks(out, {render_path(mdp, paths[0], "SARSA's greedy path (run 1)", out),
+                     render_path(mdp, paths[1], "Q-learning's greedy path (run 1)", out)});
+  out.notice(
+      "Q-learning learns the optimal path right along the cliff (13 steps), but it learns the "
+      "values of the greedy policy while it behaves epsilon-greedily, so now and then an "
+      "exploratory step drops it into the cliff: its sum of rewards per episode stays lower. "
+      "SARSA learns the values of the policy it follows, exploration included, and so prefers "
+      "the safer path one or two rows up. Expected SARSA removes the variance of sampling A' "
+      "and does at least as well as SARSA. With epsilon decayed towards 0 both SARSA and "
+      "Q-learning would approach the optimal path.");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 6.5: maximization bias
+
+namespace mb = rl::mdp::maximization_bias;
+
+template <class Learner, class Options>
+std::vector<double> left_per_episode(Options options, int episodes, std::uint64_t stream, int run) {
+  rl::mdp::MaximizationBiasEnv env;
+  Learner agent(env, options);
+  Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(run));
+  std::vector<double> left(static_cast<std::size_t>(episodes), 0.0);
+  for (int e = 0; e < episodes; ++e) {
+    rl::tabular::run_episode_with(env, agent, rng, [&](const StepInfo& i) {
+      if (i.transition.state == mb::kA && i.transition.action == mb::kLeft) {
+        left[static_cast<std::size_t>(e)] = 1.0;
+      }
+    });
+  }
+  return left;
+}
+
+void print_bias(rl::cli::Output& out, const Settings& s) {
+  const double alpha = or_default(s.alpha, 0.1);
+  const double epsilon = or_default(s.epsilon, 0.1);
+  const double gamma = or_default(s.gamma, 1.0);
+  const int episodes = or_default(s.episodes, 300);
+  const int runs = out.quick() ? std::min(s.bias_runs, 1000) : s.bias_runs;
+  out.heading(
+      "Maximization bias: Q-learning against Double Q-learning - Sutton & Barto, "
+      "Example 6.7 / Figure 6.5",
+      fmt::format("From A: right ends with 0, left leads to B with 0; B's 10 actions end "
+                  "with N(-0.1, 1)\nalpha = {}, epsilon = {}, gamma = {}, Q_0 = 0, {} runs "
+                  "x {} episodes",
+                  number(alpha), number(epsilon), number(gamma), runs, episodes));
+  out.formula(
+      "Q1(S,A) <- Q1(S,A) + alpha [ R + gamma Q2(S', argmax_a Q1(S',a)) - Q1(S,A) ]  (6.10)\n"
+      "    (or the same with 1 and 2 swapped, on a fair coin; act epsilon-greedily on Q1 + Q2)");
+  const std::uint64_t base = rl::derive_seed(out.seed(), kBias);
+  const auto q = for_each_run<std::vector<double>>(runs, s.threads, [&](int r) {
+    return left_per_episode<rl::tabular::QLearning>(
+        rl::tabular::QLearningOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon}, episodes,
+        rl::derive_seed(base, 0), r);
+  });
+  const auto dq = for_each_run<std::vector<double>>(runs, s.threads, [&](int r) {
+    return left_per_episode<rl::tabular::DoubleQLearning>(
+        rl::tabular::DoubleQLearningOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
+        episodes, rl::derive_seed(base, 1), r);
+  });
+  std::vector<double> q_left = mean_of(q);
+  std::vector<double> dq_left = mean_of(dq);
+  for (double& x : q_left) x *= 100.0;
+  for (double& x : dq_left) x *= 100.0;
+  const std::vector<double> optimal(q_left.size(), 50.0 * epsilon);
+  out.chart({{.name = "Q-learning", .y = q_left, .x = {}},
+             {.name = "Double Q-learning", .y = dq_left, .x = {}},
+             {.name = "optimal (epsilon/2)", .y = optimal, .x = {}}},
+            {.title = "Figure 6.5: % left actions from A",
+             .x_label = "episodes",
+             .y_label = "% left",
+             .width = 96,
+             .height = 14,
+             .y_min = 0.0,
+             .y_max = 100.0});
+  rl::text::Table table;
+  table.title = "% left actions from A (mean over runs)";
+  table.row_label_header = "episode";
+  table.columns = {"Q-learning", "Double Q-learning"};
+  table.precision = {1, 1};
+  for (const int e : {1, 10, 20, 50, 100, 200, 300}) {
+    if (e > episodes) break;
+    const std::size_t i = static_cast<std::size_t>(e - 1);
+    table.add_row(std::to_string(e), {q_left[i], dq_left[i]});
+  }
+  out.table(table);
+  out.notice(
+      "all of B's actions are worth -0.1, but after a few visits some of their 10 noisy "
+      "estimates are positive, and Q-learning's target max_a Q(B,a) takes the largest: left "
+      "looks better than right (0), and Q-learning goes left most of the time for dozens of "
+      "episodes. Double Q-learning picks the maximizing action with one table and values it "
+      "with the other, whose estimate is unbiased, so it soon goes left only when it explores "
+      "(epsilon/2 = 5% of the time). The book does not say how many actions B has: with more, "
+      "the bias is larger and lasts longer.");
+}
+
+// ---------------------------------------------------------------------------------------------
+// --map FILE: the chosen method on any map
+
+// Calls f(learner) with a freshly built learner of the chosen method.
+template <class F>
+void with_learner(const std::string& method, const rl::mdp::Environment& env, double alpha,
+                  double gamma, double epsilon, int n, double lambda, F&& f) {
+  using namespace rl::tabular;
+  if (method == "sarsa") {
+    Sarsa l(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
+    f(l);
+  } else if (method == "expected-sarsa") {
+    ExpectedSarsa l(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
+    f(l);
+  } else if (method == "q-learning") {
+    QLearning l(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
+    f(l);
+  } else if (method == "double-q") {
+    DoubleQLearning l(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
+    f(l);
+  } else if (method == "n-step-sarsa") {
+    NStepSarsa l(env, {.n = n, .alpha = alpha, .gamma = gamma, .epsilon = epsilon});
+    f(l);
+  } else if (method == "sarsa-lambda") {
+    SarsaLambda l(env, {.lambda = lambda,
+                        .trace = TraceKind::Replacing,
+                        .alpha = alpha,
+                        .gamma = gamma,
+                        .epsilon = epsilon});
+    f(l);
+  } else {
+    WatkinsQLambda l(env, {.lambda = lambda,
+                           .trace = TraceKind::Replacing,
+                           .alpha = alpha,
+                           .gamma = gamma,
+                           .epsilon = epsilon});
+    f(l);
+  }
+}
+
+std::string method_formula(const std::string& method, int n, double lambda) {
+  if (method == "sarsa") return "Q(S,A) <- Q(S,A) + alpha [ R + gamma Q(S',A') - Q(S,A) ]   (6.7)";
+  if (method == "expected-sarsa") {
+    return "Q(S,A) <- Q(S,A) + alpha [ R + gamma sum_a pi(a|S') Q(S',a) - Q(S,A) ]   (6.9)";
+  }
+  if (method == "q-learning") {
+    return "Q(S,A) <- Q(S,A) + alpha [ R + gamma max_a Q(S',a) - Q(S,A) ]   (6.8)";
+  }
+  if (method == "double-q") {
+    return "Q1(S,A) <- Q1(S,A) + alpha [ R + gamma Q2(S', argmax_a Q1(S',a)) - Q1(S,A) ]   (6.10)";
+  }
+  if (method == "n-step-sarsa") {
+    return fmt::format(
+        "G = R_t+1 + ... + gamma^{} R_t+{} + gamma^{} Q(S_t+{},A_t+{})   (7.4), n = {}", n - 1, n,
+        n, n, n, n);
+  }
+  if (method == "sarsa-lambda") {
+    return fmt::format(
+        "delta = R + gamma Q(S',A') - Q(S,A);  Q += alpha delta e;  e <- gamma "
+        "lambda e   (12.7), lambda = {}, replacing traces",
+        number(lambda));
+  }
+  return fmt::format(
+      "delta = R + gamma max_a Q(S',a) - Q(S,A);  e cut after exploratory "
+      "actions   (12.10), lambda = {}, replacing traces",
+      number(lambda));
+}
+
+void print_map(rl::cli::Output& out, const Settings& s) {
+  const rl::mdp::GridworldMap map = rl::mdp::load_gridworld_map(s.map_file);
+  const FiniteMdp mdp = rl::mdp::build_gridworld(map);
+  const double alpha = or_default(s.alpha, 0.5);
+  const double epsilon = or_default(s.epsilon, 0.1);
+  const double gamma = or_default(s.gamma, mdp.gamma());
+  const int episodes = or_default(s.episodes, out.quick() ? 100 : 500);
+  const int runs = or_default(s.runs, out.quick() ? 2 : 10);
+  const int max_steps = map.time_limit > 0 ? map.time_limit : 10000;
+  out.heading(fmt::format("{} on {}", s.method, mdp.name()),
+              fmt::format("{} states, {} actions; alpha = {}, epsilon = {}, gamma = {}, Q_0 = 0\n"
+                          "{} runs x {} episodes of at most {} steps",
+                          mdp.num_states(), mdp.num_actions(), number(alpha), number(epsilon),
+                          number(gamma), runs, episodes, max_steps));
+  for (const std::string& warning : rl::mdp::validate_gridworld(map)) {
+    out.line("  warning: " + warning);
+  }
+  out.formula(method_formula(s.method, s.n, s.lambda));
+
+  const rl::tabular::EpisodeOptions limit{.max_steps = max_steps};
+  const rl::tabular::TraceLabels labels = trace_labels(mdp, out);
+  const std::uint64_t stream = rl::derive_seed(out.seed(), kMap);
+  struct MapRun {
+    std::vector<double> steps;
+    std::vector<double> rewards;
+    ActionValues q;
+    int truncated = 0;
+  };
+  // Run 0 traces and steps (on this thread); the others run in parallel without output.
+  auto one_run = [&](int r, bool interactive) {
+    MapRun result;
+    rl::mdp::MdpEnvironment env(mdp);
+    Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
+    with_learner(s.method, env, alpha, gamma, epsilon, s.n, s.lambda, [&](auto& agent) {
+      for (int e = 0; e < episodes; ++e) {
+        EpisodeStats stats;
+        if (interactive && out.trace()) {
+          stats = rl::tabular::run_episode(
+              env, agent, rng,
+              {.on_step =
+                   [&](const StepInfo& i) {
+                     out.line(fmt::format("  ep {:>3} t {:>4}  {}", e + 1, i.step,
+                                          rl::tabular::format_update(i.update, labels)));
+                   }},
+              limit, e);
+        } else {
+          stats = rl::tabular::run_episode(env, agent, rng, limit);
+        }
+        result.steps.push_back(stats.steps);
+        result.rewards.push_back(stats.total_reward);
+        result.truncated += stats.truncated ? 1 : 0;
+        if (interactive && out.options().step) {
+          out.line(fmt::format("episode {}: {} steps, sum of rewards {}", e + 1, stats.steps,
+                               number(stats.total_reward)));
+          print_q(out, mdp, agent.q(), fmt::format("after episode {}", e + 1));
+          out.pause(fmt::format("episode {}", e + 1));
+        }
+      }
+      result.q = agent.q();
+    });
+    return result;
+  };
+  const MapRun first = one_run(0, true);
+  std::vector<MapRun> others =
+      runs > 1
+          ? for_each_run<MapRun>(runs - 1, s.threads, [&](int r) { return one_run(r + 1, false); })
+          : std::vector<MapRun>{};
+  std::vector<std::vector<double>> steps = {first.steps};
+  std::vector<std::vector<double>> rewards = {first.rewards};
+  int truncated = first.truncated;
+  for (const MapRun& r : others) {
+    steps.push_back(r.steps);
+    rewards.push_back(r.rewards);
+    truncated += r.truncated;
+  }
+  out.chart({{.name = "steps per episode", .y = smooth(mean_of(steps), 10), .x = {}}},
+            {.title = "Steps per episode (mean over runs, smoothed over 10 episodes)",
+             .x_label = "episodes",
+             .y_label = "",
+             .width = 96,
+             .height = 12});
+  out.chart({{.name = "sum of rewards", .y = smooth(mean_of(rewards), 10), .x = {}}},
+            {.title = "Sum of rewards per episode (mean over runs, smoothed over 10 episodes)",
+             .x_label = "episodes",
+             .y_label = "",
+             .width = 96,
+             .height = 12});
+  print_q(out, mdp, first.q, fmt::format("run 1 after {} episodes", episodes));
+  const int max_path = std::max(100, 4 * mdp.num_states());
+  const Path path = greedy_path(mdp, first.q, rl::derive_seed(stream, 1u << 20), max_path);
+  print_blocks(out, {render_path(mdp, path, "one greedy episode (run 1)", out)});
+  out.line("  greedy episode: " + path_summary(path, max_path));
+  if (truncated > 0) {
+    out.line(fmt::format("  {} of {} episodes were stopped at the {}-step limit", truncated,
+                         runs * episodes, max_steps));
+  }
+  out.notice(
+      "the value grid shows max_a Q after learning and the arrows the greedy actions (several "
+      "for ties; cells never visited keep Q_0 = 0 and stay blank). Compare methods on the "
+      "same map with --method, and the effect of exploration with --epsilon: on-policy methods "
+      "(sarsa, expected-sarsa, n-step-sarsa, sarsa-lambda) learn the values of the "
+      "epsilon-greedy policy they follow, the off-policy ones (q-learning, double-q, q-lambda) "
+      "those of the greedy policy.");
+}
+
+int run_lesson_control(int argc, char** argv) {
+  rl::cli::LessonApp app("lesson-control",
+                         "TD control: SARSA on the windy gridworld, SARSA vs Q-learning vs "
+                         "Expected SARSA on cliff walking, Q vs Double Q on maximization bias");
+  Settings s;
+  app.add_count("--episodes", s.episodes,
+                "Episodes per run (default: each figure's own, 170 / 500 / 300; 500 with --map)");
+  app.add_count("--runs", s.runs, "Runs averaged in Figure 6.4 (default 100) and with --map (10)",
+                1, 100000);
+  app.add_count("--bias-runs", s.bias_runs, "Runs averaged in Figure 6.5", 1, 1000000);
+  app.add_real("--alpha", s.alpha, "Step size (default: 0.5; 0.1 in Figure 6.5)", 1e-6, 1.0);
+  app.add_probability("--epsilon", s.epsilon, "Exploration of the epsilon-greedy policies (0.1)");
+  app.add_probability("--gamma", s.gamma, "Discount (default: the problem's own, 1 here)");
+  app.add_text("--map", s.map_file, "Run --method on this gridworld map instead (see README)");
+  app.add_choice("--method", s.method, "Learner for --map",
+                 {"sarsa", "expected-sarsa", "q-learning", "double-q", "n-step-sarsa",
+                  "sarsa-lambda", "q-lambda"});
+  app.add_count("--n", s.n, "n of n-step SARSA", 1, 100000);
+  app.add_probability("--lambda", s.lambda, "lambda of sarsa-lambda and q-lambda");
+  app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  rl::cli::Output& out = app.out();
+
+  out.heading("TD control (Sutton & Barto, sections 6.4-6.7)",
+              "Learning q from experience and acting epsilon-greedily on it: on-policy (SARSA, "
+              "Expected SARSA)\nand off-policy (Q-learning, Double Q-learning)");
+  if (!s.map_file.empty()) {
+    print_map(out, s);
+    return 0;
+  }
+  print_windy(out, s);
+  out.pause("Figure 6.3");
+  print_cliff(out, s);
+  out.pause("Figure 6.4");
+  print_bias(out, s);
+  return 0;
+}
+
+const rl::cli::Registrar registrar{
+    {.name = "lesson-control",
+     .summary = "TD control: SARSA, Q-learning, Expected SARSA, Double Q, on any map",
+     .figure = "S&B Fig 6.3, 6.4, 6.5",
+     .run = run_lesson_control,
+     .order = 40}};
+
+}  // namespace

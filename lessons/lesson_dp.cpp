@@ -1,0 +1,926 @@
+// lesson-dp: dynamic programming, Sutton & Barto chapter 4.
+//
+// The default walk-through follows the book:
+//   1. iterative policy evaluation on the 4×4 gridworld (Example 4.1, Figure 4.1);
+//   2. v_π, v* and π* on the 5×5 gridworld (Example 3.5, Figures 3.2 and 3.5);
+//   3. policy iteration versus value iteration, measured (the course lecture's comparison);
+//   4. the gambler's problem (Example 4.3, Figure 4.3);
+//   5. Jack's car rental (Example 4.2, Figure 4.2);
+//   6. FrozenLake 4×4, slippery: V* and π* at the γ of --gamma.
+// With --problem NAME or --map FILE the lesson runs sections 1, 3 and the v*/π* picture on that
+// problem instead. --trace prints every backup of the --state, --step pauses between sweeps.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/mdp_view.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/csv.hpp"
+#include "lessons/text/grid.hpp"
+#include "lessons/text/table.hpp"
+#include "mdp/catalogue.hpp"
+#include "mdp/gambler.hpp"
+#include "mdp/gridworld_map.hpp"
+#include "mdp/gridworlds.hpp"
+#include "mdp/jacks_car_rental.hpp"
+#include "tabular/backward_induction.hpp"
+#include "tabular/modified_policy_iteration.hpp"
+#include "tabular/policy_evaluation.hpp"
+#include "tabular/policy_improvement.hpp"
+#include "tabular/policy_iteration.hpp"
+#include "tabular/q_value_iteration.hpp"
+#include "tabular/value_iteration.hpp"
+
+namespace {
+
+using rl::Action;
+using rl::State;
+using rl::mdp::FiniteMdp;
+using rl::mdp::TabularPolicy;
+using rl::tabular::ActionSets;
+using rl::tabular::Values;
+using Clock = std::chrono::steady_clock;
+
+const std::vector<std::string> kMethods = {
+    "value-iteration",           "value-iteration-in-place",
+    "policy-iteration",          "policy-iteration-iterative",
+    "modified-policy-iteration", "q-value-iteration"};
+
+struct Settings {
+  std::string problem;
+  std::string map_file;
+  std::string method = "value-iteration";
+  std::string state;
+  double gamma = std::numeric_limits<double>::quiet_NaN();  // NaN: the problem's own γ
+  double theta = 1e-4;
+};
+
+// The tight θ of the final v*/π* pictures (the book's "small positive number").
+constexpr double kTightTheta = 1e-10;
+
+struct Context {
+  rl::cli::Output& out;
+  Settings settings;
+  std::optional<State> trace_state;  // --trace: the state whose backups are printed
+
+  std::string t(const std::string& text) const { return rl::text::styled_text(text, out.style()); }
+  void line(const std::string& text = "") const { out.line(t(text)); }
+  void formula(const std::string& text) const { out.formula(t(text)); }
+  void notice(const std::string& text) const { out.notice(t(text)); }
+  void heading(const std::string& title, const std::string& subtitle) const {
+    out.heading(t(title), t(subtitle));
+  }
+  // --step: a pause with a label.
+  void pause(const std::string& what) const { out.pause(t(what)); }
+};
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::string gamma_text(double gamma) {
+  return fmt::format("{:g}", gamma);
+}
+
+std::vector<std::vector<Action>> to_lists(const ActionSets& sets) {
+  std::vector<std::vector<Action>> lists(static_cast<std::size_t>(sets.num_states()));
+  for (State s = 0; s < sets.num_states(); ++s) {
+    lists[static_cast<std::size_t>(s)].assign(sets[s].begin(), sets[s].end());
+  }
+  return lists;
+}
+
+std::string action_list(const FiniteMdp& mdp, std::span<const Action> actions) {
+  std::string text;
+  for (Action a : actions) text += (text.empty() ? "" : " ") + mdp.action_name(a);
+  return text.empty() ? "-" : text;
+}
+
+// A state given as an index ("12") or a name ("(1,1)", "$25").
+State parse_state(const FiniteMdp& mdp, const std::string& text) {
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    if (mdp.state_name(s) == text) return s;
+  }
+  char* end = nullptr;
+  const long index = std::strtol(text.c_str(), &end, 10);
+  if (!text.empty() && *end == '\0' && index >= 0 && index < mdp.num_states()) {
+    return static_cast<State>(index);
+  }
+  throw rl::InvalidOption(fmt::format(
+      "--state: '{}' is not a state of {}; allowed: an index in [0, {}) or a name such as '{}'",
+      text, mdp.name(), mdp.num_states(), mdp.state_name(0)));
+}
+
+State most_likely_start(const FiniteMdp& mdp) {
+  Eigen::Index s = 0;
+  mdp.start_distribution().maxCoeff(&s);
+  return static_cast<State>(s);
+}
+
+// --- Grids ---------------------------------------------------------------------------------
+
+std::string value_grid(const FiniteMdp& mdp, const Values& v, const std::string& title,
+                       int precision, const rl::text::Style& style) {
+  return rl::text::render_value_grid(
+      rl::cli::grid_shape(mdp), rl::cli::values_on_grid(mdp, v),
+      {.title = title, .precision = precision, .heat = true, .cell_width = 0}, style);
+}
+
+std::string arrow_grid(const FiniteMdp& mdp, const ActionSets& actions, const std::string& title,
+                       const rl::text::Style& style) {
+  return rl::text::render_policy_grid(
+      rl::cli::grid_shape(mdp), rl::cli::arrows_on_grid(mdp, to_lists(actions)), title, style);
+}
+
+// Whether every action is a move the arrow grids can draw (up, down_left, stay, ...).
+bool arrows_drawable(const FiniteMdp& mdp) {
+  for (Action a = 0; a < mdp.num_actions(); ++a) {
+    if (rl::cli::direction_of(mdp.action_name(a)) == 0) return false;
+  }
+  return true;
+}
+
+// Prints blocks side by side, as many per line as fit in 100 columns.
+void print_blocks(const Context& c, const std::vector<std::string>& blocks, int gap = 3) {
+  std::vector<std::string> row;
+  int width = 0;
+  auto flush = [&] {
+    if (row.empty()) return;
+    c.out.print(rl::text::side_by_side(row, gap));
+    c.out.line();
+    row.clear();
+    width = 0;
+  };
+  for (const std::string& block : blocks) {
+    int block_width = 0;
+    for (const std::string& l : rl::text::split_lines(block)) {
+      block_width = std::max(block_width, rl::text::display_width(l));
+    }
+    if (!row.empty() && width + gap + block_width > 100) flush();
+    width += (row.empty() ? 0 : gap) + block_width;
+    row.push_back(block);
+  }
+  flush();
+}
+
+// --- Tracing one backup --------------------------------------------------------------------
+
+// "r + γ Σ p v(s')" of pair k under v, spelled out (at most three successors).
+std::string spelled_q(const FiniteMdp& mdp, int k, const Values& v, double gamma,
+                      const std::string& v_name) {
+  std::string sum;
+  int shown = 0;
+  double expected = 0.0;
+  const auto outcomes = mdp.pair_outcomes(k);
+  for (const rl::mdp::Outcome& o : outcomes) {
+    const double vn = o.terminal ? 0.0 : v[o.next];
+    expected += o.prob * vn;
+    if (shown < 3) {
+      sum += fmt::format("{}{}{}({})={:.2f}", sum.empty() ? "" : " + ",
+                         o.prob == 1.0 ? "" : fmt::format("{:.3g}·", o.prob), v_name,
+                         mdp.state_name(o.next), vn);
+    }
+    ++shown;
+  }
+  if (shown > 3) sum += fmt::format(" + … ({} more)", shown - 3);
+  if (outcomes.empty()) sum = "0";
+  return fmt::format("{:.2f} + {}·[{}] = {:.2f}", mdp.pair_reward(k), gamma_text(gamma), sum,
+                     mdp.pair_reward(k) + gamma * expected);
+}
+
+// The expected update of s (eq. 4.5) from v_k to v_{k+1}.
+void trace_expectation(const Context& c, const FiniteMdp& mdp, const TabularPolicy& pi,
+                       const Values& before, const Values& after, double gamma, State s, int k) {
+  c.line(fmt::format("  trace, sweep {}: v_{}({}) = Σ_a π(a|s) [ r(s,a) + γ Σ p v_{}(s') ]", k, k,
+                     mdp.state_name(s), k - 1));
+  for (int pair = mdp.pair_begin(s); pair < mdp.pair_end(s); ++pair) {
+    const Action a = mdp.pair_action(pair);
+    if (pi.prob(s, a) == 0.0) continue;
+    c.line(fmt::format("      π({})={:.3g}  {}", mdp.action_name(a), pi.prob(s, a),
+                       spelled_q(mdp, pair, before, gamma, fmt::format("v_{}", k - 1))));
+  }
+  c.line(fmt::format("      v_{}({}) = {:.4f}   (was {:.4f})", k, mdp.state_name(s), after[s],
+                     before[s]));
+}
+
+// The optimality backup of s (eq. 4.10) from v_k to v_{k+1}.
+void trace_optimality(const Context& c, const FiniteMdp& mdp, const Values& before,
+                      const Values& after, double gamma, State s, int k) {
+  c.line(fmt::format("  trace, sweep {}: v_{}({}) = max_a [ r(s,a) + γ Σ p v_{}(s') ]", k, k,
+                     mdp.state_name(s), k - 1));
+  for (int pair = mdp.pair_begin(s); pair < mdp.pair_end(s); ++pair) {
+    c.line(fmt::format("      {:<8} {}", mdp.action_name(mdp.pair_action(pair)),
+                       spelled_q(mdp, pair, before, gamma, fmt::format("v_{}", k - 1))));
+  }
+  c.line(fmt::format("      v_{}({}) = {:.4f}   (was {:.4f})", k, mdp.state_name(s), after[s],
+                     before[s]));
+}
+
+// --- Solving for v*, π* by the method of --method --------------------------------------------
+
+struct Solution {
+  Values values;
+  ActionSets optimal_actions;
+  std::string how;  // "value iteration: 87 sweeps"
+  bool converged = false;
+};
+
+Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double theta) {
+  namespace tab = rl::tabular;
+  const std::string& method = c.settings.method;
+  Solution sol;
+  if (method == "value-iteration" || method == "value-iteration-in-place") {
+    const bool in_place = method == "value-iteration-in-place";
+    tab::ValueIterationResult r = tab::value_iteration(
+        mdp, {.gamma = gamma,
+              .theta = theta,
+              .max_sweeps = 1'000'000,
+              .mode = in_place ? tab::SweepMode::InPlace : tab::SweepMode::Synchronous});
+    sol = {std::move(r.values), std::move(r.optimal_actions),
+           fmt::format("value iteration{}: {} sweeps to max |Δ| < {:g}",
+                       in_place ? " (in place)" : "", r.sweeps, theta),
+           r.converged};
+  } else if (method == "policy-iteration" || method == "policy-iteration-iterative") {
+    const bool iterative = method == "policy-iteration-iterative";
+    tab::PolicyIterationResult r = tab::policy_iteration(
+        mdp,
+        {.gamma = gamma,
+         .evaluation = iterative ? tab::EvaluationMethod::Iterative : tab::EvaluationMethod::Exact,
+         .theta = std::min(theta, 1e-10)});
+    int sweeps = 0;
+    for (int s : r.sweeps_per_iteration) sweeps += s;
+    sol = {std::move(r.values), std::move(r.optimal_actions),
+           iterative ? fmt::format("policy iteration: {} improvements, {} evaluation sweeps",
+                                   r.improvements, sweeps)
+                     : fmt::format("policy iteration: {} improvements, {} exact solves",
+                                   r.improvements, r.iterations),
+           r.converged};
+  } else if (method == "modified-policy-iteration") {
+    tab::ModifiedPolicyIterationResult r =
+        tab::modified_policy_iteration(mdp, {.gamma = gamma, .sweeps = 5, .theta = theta});
+    sol = {std::move(r.values), std::move(r.optimal_actions),
+           fmt::format("modified policy iteration (k = 5): {} rounds, {} sweeps", r.iterations,
+                       r.sweeps),
+           r.converged};
+  } else {
+    tab::QValueIterationResult r =
+        tab::q_value_iteration(mdp, {.gamma = gamma, .theta = theta, .max_sweeps = 1'000'000});
+    sol = {std::move(r.values), std::move(r.optimal_actions),
+           fmt::format("Q-value iteration: {} sweeps to max |ΔQ| < {:g}", r.sweeps, theta),
+           r.converged};
+  }
+  if (!sol.converged) sol.how += " (did NOT converge)";
+  return sol;
+}
+
+// v* and π*: on the grid when the MDP has one, otherwise as a table.
+void print_optimal(const Context& c, const FiniteMdp& mdp, const Solution& sol, int precision) {
+  if (mdp.grid() && arrows_drawable(mdp)) {
+    print_blocks(c,
+                 {value_grid(mdp, sol.values, "v*", precision, c.out.style()),
+                  arrow_grid(mdp, sol.optimal_actions, "π* (all optimal actions)", c.out.style())});
+    return;
+  }
+  if (mdp.grid()) print_blocks(c, {value_grid(mdp, sol.values, "v*", precision, c.out.style())});
+  rl::text::Table table;
+  table.title = c.t(fmt::format("v* and the optimal actions of {}", mdp.name()));
+  table.row_label_header = "state";
+  table.columns = {"v*", "optimal actions"};
+  table.precision = {precision + 2};
+  const int limit = c.out.quick() ? 20 : 200;
+  for (State s = 0; s < mdp.num_states() && s < limit; ++s) {
+    table.add_row(mdp.state_name(s),
+                  {sol.values[s], c.t(action_list(mdp, sol.optimal_actions[s]))});
+  }
+  c.out.table(table);
+  if (mdp.num_states() > limit) c.line(fmt::format("  ({} more states)", mdp.num_states() - limit));
+}
+
+// --- Section 1: iterative policy evaluation (Figure 4.1) --------------------------------------
+
+void section_evaluation(const Context& c, const FiniteMdp& mdp, double gamma, bool book) {
+  namespace tab = rl::tabular;
+  const TabularPolicy pi = TabularPolicy::uniform(mdp);
+  const double theta = c.settings.theta;
+  if (book) {
+    c.heading("Iterative policy evaluation — Sutton & Barto, Example 4.1 / Figure 4.1",
+              "4×4 gridworld · terminals at both corners (G) · reward −1 per move · γ = 1 · "
+              "random policy π");
+  } else {
+    c.heading(fmt::format("Iterative policy evaluation on {}", mdp.name()),
+              fmt::format("{} states · equiprobable random policy π · γ = {}", mdp.num_states(),
+                          gamma_text(gamma)));
+  }
+  c.formula("v_{k+1}(s) = Σ_a π(a|s) Σ_s' p(s'|s,a) [ r + γ v_k(s') ]                 (eq. 4.5)");
+
+  // Sweep, keeping v_k for the pictures at k = 0, 1, 2, 3, 10 and at convergence.
+  struct Snapshot {
+    std::string k;  // "0", "1", ..., "∞"
+    std::string title;
+    Values values;
+  };
+  tab::IterativePolicyEvaluation evaluation(mdp, pi, {.gamma = gamma, .theta = theta});
+  const std::vector<int> shown = {1, 2, 3, 10};
+  std::vector<Snapshot> snapshots = {{"0", "k = 0", evaluation.values()}};
+  bool converged = false;
+  const int max_sweeps = 100'000;
+  while (evaluation.sweeps() < max_sweeps) {
+    const Values before = evaluation.values();
+    const double delta = evaluation.sweep();
+    const int k = evaluation.sweeps();
+    if (c.trace_state) {
+      trace_expectation(c, mdp, pi, before, evaluation.values(), gamma, *c.trace_state, k);
+    }
+    if (k <= 10) {
+      if (std::find(shown.begin(), shown.end(), k) != shown.end()) {
+        snapshots.push_back({std::to_string(k), fmt::format("k = {}", k), evaluation.values()});
+      }
+      if (c.out.options().step) {
+        c.line(fmt::format("  sweep {}: max |Δ| = {:.4g}", k, delta));
+        c.pause(fmt::format("sweep {}", k));
+      }
+    }
+    if (!std::isfinite(delta)) break;
+    if (delta < theta) {
+      converged = true;
+      break;
+    }
+  }
+  const int sync_sweeps = evaluation.sweeps();
+  snapshots.push_back({converged ? "∞" : std::to_string(sync_sweeps),
+                       converged ? fmt::format("k = ∞ ({} sweeps)", sync_sweeps)
+                                 : fmt::format("k = {} (not converged)", sync_sweeps),
+                       evaluation.values()});
+
+  if (mdp.grid() && arrows_drawable(mdp) && mdp.num_states() <= 64) {
+    // Values in one row of pictures, the greedy policies in the next (the book's two columns).
+    for (std::size_t first = 0; first < snapshots.size(); first += 3) {
+      std::vector<std::string> values, policies;
+      for (std::size_t i = first; i < std::min(first + 3, snapshots.size()); ++i) {
+        const Snapshot& snap = snapshots[i];
+        const int precision = snap.k.size() == 1 && snap.k != "∞" ? 2 : 1;
+        values.push_back(value_grid(mdp, snap.values, snap.title, precision, c.out.style()));
+        const ActionSets greedy = tab::improve_policy(mdp, snap.values, gamma, 1e-9).actions;
+        policies.push_back(arrow_grid(mdp, greedy, "greedy w.r.t. v_" + snap.k, c.out.style()));
+      }
+      print_blocks(c, values, 2);
+      print_blocks(c, policies, 2);
+    }
+  } else if (mdp.grid()) {
+    print_blocks(
+        c, {value_grid(mdp, snapshots.back().values, snapshots.back().title, 1, c.out.style())});
+  }
+
+  // The exact solve and the sweep counts of both sweep modes.
+  std::string exact_line;
+  try {
+    const Values exact = tab::evaluate_policy_exact(mdp, pi, gamma);
+    exact_line = fmt::format("exact solve of (I − γP^π) v = r^π: max |v_k − v_π| = {:.1e}",
+                             (evaluation.values() - exact).lpNorm<Eigen::Infinity>());
+  } catch (const rl::InvalidModel& e) {
+    exact_line = fmt::format("exact solve: {}", e.what());
+  }
+  const tab::EvaluationResult in_place = tab::evaluate_policy(
+      mdp, pi,
+      {.gamma = gamma, .theta = theta, .max_sweeps = max_sweeps, .mode = tab::SweepMode::InPlace});
+  c.line(
+      fmt::format("  converged (max |Δ| < {:g})?  synchronous: {} sweeps{}   in place: {} sweeps{}",
+                  theta, sync_sweeps, converged ? "" : " (not converged)", in_place.sweeps,
+                  in_place.converged ? "" : " (not converged)"));
+  c.line("  " + exact_line);
+  c.line();
+  if (book) {
+    // When does the greedy policy become optimal (every action it takes optimal)?
+    const ActionSets optimal =
+        tab::value_iteration(mdp, {.gamma = gamma, .theta = kTightTheta}).optimal_actions;
+    std::string first_optimal = "not in these pictures";
+    for (const Snapshot& snap : snapshots) {
+      const ActionSets greedy = tab::improve_policy(mdp, snap.values, gamma, 1e-9).actions;
+      bool all_optimal = true;
+      for (State s = 0; s < mdp.num_states(); ++s) {
+        for (Action a : greedy[s]) all_optimal = all_optimal && optimal.contains(s, a);
+      }
+      if (all_optimal) {
+        first_optimal = "already at k = " + snap.k;
+        break;
+      }
+    }
+    c.notice(fmt::format(
+        "the greedy policy is optimal {}, long before the values converge; in-place sweeps "
+        "use new values at once and need {} sweeps instead of {}.",
+        first_optimal, in_place.sweeps, sync_sweeps));
+  }
+}
+
+// --- Section 2: Example 3.5 --------------------------------------------------------------------
+
+void section_gridworld_35(const Context& c) {
+  const FiniteMdp mdp = rl::mdp::sutton_barto_gridworld_3_5();
+  const double gamma = 0.9;
+  c.heading("The gridworld of Sutton & Barto, Example 3.5 / Figures 3.2 and 3.5",
+            "5×5 · from A every action: +10 and on to A′, from B: +5 and on to B′ · off the grid "
+            "−1 · γ = 0.9");
+  c.formula("v_π = r^π + γ P^π v_π   solved exactly: (I − γP^π) v_π = r^π            (eq. 4.4)");
+  const Values v_pi = rl::tabular::evaluate_policy_exact(mdp, TabularPolicy::uniform(mdp), gamma);
+  print_blocks(c, {value_grid(mdp, v_pi, "v_π of the random policy (Fig 3.2)", 1, c.out.style())});
+  c.formula(
+      "v*(s) = max_a Σ_s' p(s'|s,a) [ r + γ v*(s') ]                              (eq. 3.19)");
+  const Solution sol = solve(c, mdp, gamma, kTightTheta);
+  c.line("  " + sol.how);
+  print_optimal(c, mdp, sol, 1);
+  c.line(fmt::format("  v*(A) = {:.4f} = 10 / (1 − 0.9⁵): +10, then four steps back to A",
+                     sol.values[1]));
+  c.line();
+  c.notice(
+      "the random policy loses value near the edges, where it bumps off the grid, while v* is "
+      "positive everywhere. In A and B every action is optimal (the jump ignores the action), so "
+      "π* shows all four arrows there; elsewhere ties show two arrows, as in Figure 3.5.");
+}
+
+// --- Section 3: policy iteration versus value iteration ----------------------------------------
+
+struct Run {
+  std::string method;
+  std::string short_name;  // for the chart legend
+  int iterations = 0;
+  int sweeps = 0;
+  long long backups = 0;
+  double ms = 0.0;
+  Values values{};
+  ActionSets actions{};
+  std::vector<double> residuals{};
+  bool converged = false;
+};
+
+void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bool book) {
+  namespace tab = rl::tabular;
+  const double theta = c.settings.theta;
+  c.heading(book ? "Policy iteration versus value iteration — the course lecture's comparison"
+                 : fmt::format("Policy iteration versus value iteration on {}", mdp.name()),
+            fmt::format("{}: {} states, {} state-action pairs · γ = {} · θ = {:g}", mdp.name(),
+                        mdp.num_states(), mdp.num_pairs(), gamma_text(gamma), theta));
+  c.formula("PI: evaluate π exactly (or to θ), then π ← greedy(v_π); stop when π is stable");
+  c.formula("VI: v ← max_a [ r + γ P v ] once per sweep (eq. 4.10); stop when max |Δ| < θ");
+  const long long pairs = mdp.num_pairs();
+  std::vector<Run> runs;
+
+  auto value_run = [&](const std::string& name, const std::string& short_name, tab::SweepMode mode,
+                       tab::InitialValues initial) {
+    Run run{.method = name, .short_name = short_name};
+    std::optional<Values> previous;
+    const auto start = Clock::now();
+    tab::SweepObserver trace;
+    if (c.trace_state && mode == tab::SweepMode::Synchronous &&
+        initial == tab::InitialValues::Zero) {
+      previous = Values::Zero(mdp.num_states());
+      trace = [&](const tab::SweepInfo& info) {
+        trace_optimality(c, mdp, *previous, info.values, gamma, *c.trace_state, info.sweep);
+        *previous = info.values;
+      };
+    }
+    tab::ValueIterationResult r = tab::value_iteration(
+        mdp,
+        {.gamma = gamma, .theta = theta, .max_sweeps = 1'000'000, .mode = mode, .initial = initial},
+        trace);
+    run.ms = ms_since(start);
+    run.iterations = run.sweeps = r.sweeps;
+    run.backups = r.backups_per_sweep * r.sweeps;
+    run.values = std::move(r.values);
+    run.actions = std::move(r.optimal_actions);
+    run.residuals = std::move(r.residuals);
+    run.converged = r.converged;
+    runs.push_back(std::move(run));
+  };
+  value_run("value iteration, synchronous", "VI", tab::SweepMode::Synchronous,
+            tab::InitialValues::Zero);
+  value_run("value iteration, in place", "VI in place", tab::SweepMode::InPlace,
+            tab::InitialValues::Zero);
+  value_run("value iteration, V₀ = max_a r", "VI from max r", tab::SweepMode::Synchronous,
+            tab::InitialValues::MaxReward);
+  {
+    Run run{.method = "Q-value iteration", .short_name = "Q-VI"};
+    const auto start = Clock::now();
+    tab::QValueIterationResult r =
+        tab::q_value_iteration(mdp, {.gamma = gamma, .theta = theta, .max_sweeps = 1'000'000});
+    run.ms = ms_since(start);
+    run.iterations = run.sweeps = r.sweeps;
+    run.backups = pairs * r.sweeps;
+    run.values = std::move(r.values);
+    run.actions = std::move(r.optimal_actions);
+    run.residuals = std::move(r.residuals);
+    run.converged = r.converged;
+    runs.push_back(std::move(run));
+  }
+  std::optional<std::string> pi_error;
+  for (bool exact : {true, false}) {
+    Run run{.method = exact ? "policy iteration, exact solve" : "policy iteration, in place",
+            .short_name = exact ? "PI exact" : "PI (evaluation sweeps)"};
+    try {
+      const auto start = Clock::now();
+      tab::PolicyIterationResult r = tab::policy_iteration(
+          mdp,
+          {.gamma = gamma,
+           .evaluation = exact ? tab::EvaluationMethod::Exact : tab::EvaluationMethod::Iterative,
+           .theta = std::min(theta, 1e-8),
+           .max_sweeps = 1'000'000});
+      run.ms = ms_since(start);
+      run.iterations = r.iterations;
+      for (int s : r.sweeps_per_iteration) run.sweeps += s;
+      run.backups = exact ? 0 : pairs * run.sweeps;  // the LU solve does no backups
+      run.values = std::move(r.values);
+      run.actions = std::move(r.optimal_actions);
+      run.residuals = std::move(r.residuals);
+      run.converged = r.converged;
+      runs.push_back(std::move(run));
+    } catch (const rl::InvalidModel& e) {
+      pi_error = e.what();
+    }
+  }
+  {
+    Run run{.method = "modified PI, k = 5 sweeps", .short_name = "modified PI"};
+    const auto start = Clock::now();
+    tab::ModifiedPolicyIterationResult r =
+        tab::modified_policy_iteration(mdp, {.gamma = gamma, .sweeps = 5, .theta = theta});
+    run.ms = ms_since(start);
+    run.iterations = r.iterations;
+    run.sweeps = r.sweeps;
+    run.backups = pairs * r.sweeps;
+    run.values = std::move(r.values);
+    run.actions = std::move(r.optimal_actions);
+    run.residuals = std::move(r.residuals);
+    run.converged = r.converged;
+    runs.push_back(std::move(run));
+  }
+
+  // v* to compare with: the exact policy-iteration result when there is one, else a tight VI.
+  Values v_star;
+  ActionSets best;
+  const auto exact_pi = std::find_if(runs.begin(), runs.end(), [](const Run& run) {
+    return run.method == "policy iteration, exact solve";
+  });
+  if (exact_pi != runs.end() && exact_pi->converged) {
+    v_star = exact_pi->values;
+  } else {
+    v_star =
+        tab::value_iteration(mdp, {.gamma = gamma, .theta = kTightTheta, .max_sweeps = 1'000'000})
+            .values;
+  }
+  best = tab::improve_policy(mdp, v_star, gamma, 1e-6).actions;
+
+  rl::text::Table table;
+  table.title = c.t("Policy iteration versus value iteration");
+  table.row_label_header = "method";
+  table.columns = {"iterations", "sweeps",       "backups",
+                   "time ms",    "max |v − v*|", "greedy π optimal"};
+  table.precision = {0, 0, 0, 3, 1};
+  for (const Run& run : runs) {
+    // The greedy policy is optimal when every action it takes is optimal.
+    bool optimal = run.converged;
+    for (State s = 0; s < mdp.num_states() && optimal; ++s) {
+      for (Action a : run.actions[s]) optimal = optimal && best.contains(s, a);
+    }
+    table.add_row(c.t(run.method),
+                  {static_cast<double>(run.iterations), static_cast<double>(run.sweeps),
+                   static_cast<double>(run.backups), run.ms,
+                   fmt::format("{:.1e}", (run.values - v_star).lpNorm<Eigen::Infinity>()),
+                   std::string(run.converged ? (optimal ? "yes" : "no") : "not converged")});
+  }
+  c.out.table(table);
+  if (pi_error) c.line("  policy iteration: " + *pi_error);
+
+  // Residual curves: log10 max |Δ| per sweep.
+  std::vector<rl::text::Series> series;
+  for (const Run& run : runs) {
+    if (run.residuals.empty() || run.method.find("V₀") != std::string::npos) continue;
+    if (run.method.find("exact") != std::string::npos) continue;
+    std::vector<double> y;
+    for (double r : run.residuals) y.push_back(r > 0 ? std::log10(r) : std::log10(1e-17));
+    series.push_back({.name = c.t(run.short_name), .y = std::move(y), .x = {}});
+  }
+  c.out.chart(series, {.title = c.t("log10 max |Δ| per sweep"),
+                       .x_label = "sweep",
+                       .y_label = "",
+                       .width = 96,
+                       .height = 12});
+  c.notice(
+      "policy iteration needs only a few improvements, but each evaluates a policy fully (a "
+      "linear solve, or many sweeps); value iteration spends one sweep per iteration and stops at "
+      "an ε-optimal v. All of them end with the same greedy policy. The residual of value "
+      "iteration falls at least as fast as γ^k (the backup is a γ-contraction).");
+}
+
+// --- Section 4: the gambler's problem (Figure 4.3) ----------------------------------------------
+
+void section_gambler(const Context& c) {
+  namespace tab = rl::tabular;
+  const double p = 0.4;
+  const FiniteMdp mdp = rl::mdp::gamblers_problem({.p_heads = p, .goal = 100});
+  c.heading("The gambler's problem — Sutton & Barto, Example 4.3 / Figure 4.3",
+            "capital 1..99 · stake 1..min(s, 100 − s) · heads (p_h = 0.4) wins the stake · "
+            "+1 at 100 · γ = 1");
+  c.formula(
+      "v_{k+1}(s) = max_stake [ p_h v_k(s + stake) + (1 − p_h) v_k(s − stake) ]      (eq. 4.10)");
+  tab::ValueIteration vi(mdp, {.gamma = 1.0, .theta = kTightTheta});
+  std::vector<rl::text::Series> series;
+  std::vector<double> capital;
+  for (int s = 1; s < 100; ++s) capital.push_back(s);
+  auto snapshot = [&](const std::string& name) {
+    std::vector<double> y;
+    for (int s = 1; s < 100; ++s) y.push_back(vi.values()[s]);
+    series.push_back({.name = name, .y = std::move(y), .x = capital});
+  };
+  double delta = 1.0;
+  while (delta >= kTightTheta && vi.sweeps() < 100'000) {
+    delta = vi.sweep();
+    const int k = vi.sweeps();
+    if (k == 1 || k == 2 || k == 3 || k == 32) snapshot(fmt::format("sweep {}", k));
+  }
+  snapshot(fmt::format("final (sweep {})", vi.sweeps()));
+  c.out.chart(series, {.title = "Value estimates v_k(s) after sweeps 1, 2, 3, 32 and the last",
+                       .x_label = "capital",
+                       .y_label = "",
+                       .width = 96,
+                       .height = 14});
+
+  const ActionSets stakes = tab::improve_policy(mdp, vi.values(), 1.0, 1e-9).actions;
+  std::vector<std::string> labels;
+  std::vector<double> smallest;
+  int several = 0;
+  std::string examples;
+  const int step = c.out.quick() ? 7 : 1;
+  for (State s = 1; s < 100; ++s) {
+    if (stakes[s].size() > 1) {
+      ++several;
+      if (several <= 3) {
+        examples += fmt::format("{}${}: {{{}}}", examples.empty() ? "" : ", ", s,
+                                action_list(mdp, stakes[s]));
+      }
+    }
+    if ((s - 1) % step != 0) continue;
+    labels.push_back(fmt::format("${}", s));
+    smallest.push_back(stakes[s].front());
+  }
+  c.out.print(rl::text::render_bar_chart(
+      labels, smallest,
+      {.title = c.t(fmt::format("Final policy: the smallest optimal stake{}",
+                                c.out.quick() ? " (every 7th capital with --quick)" : "")),
+       .width = 50,
+       .precision = 0},
+      c.out.style()));
+  c.line();
+  c.line(fmt::format("  v*(50) = {:.6f} = p_h     v*(25) = {:.6f} = p_h²     v*(75) = {:.6f}",
+                     vi.values()[50], vi.values()[25], vi.values()[75]));
+  c.line(fmt::format("  {} of 99 capitals have more than one optimal stake, e.g. {}", several,
+                     examples));
+  c.line();
+  c.notice(
+      "the optimal stakes are not unique: where several stakes give the same v* (to 1e-9) every "
+      "one of them is optimal, and the bar chart shows only the smallest. Figure 4.3 shows one of "
+      "these policies; which one a program prints depends on how it breaks ties.");
+}
+
+// --- Section 5: Jack's car rental (Figure 4.2) ---------------------------------------------------
+
+// The move of π in s: the action with the largest probability (ties: the smallest move).
+int move_of(const FiniteMdp& mdp, const TabularPolicy& pi, State s, int max_move) {
+  Action best = mdp.legal_actions(s).front();
+  for (Action a : mdp.legal_actions(s)) {
+    if (pi.prob(s, a) > pi.prob(s, best) + 1e-12 ||
+        (std::abs(pi.prob(s, a) - pi.prob(s, best)) <= 1e-12 &&
+         std::abs(a - max_move) < std::abs(best - max_move))) {
+      best = a;
+    }
+  }
+  return best - max_move;
+}
+
+void section_jacks(const Context& c) {
+  namespace tab = rl::tabular;
+  const bool quick = c.out.quick();
+  const rl::mdp::JacksCarRentalOptions options =
+      quick ? rl::mdp::JacksCarRentalOptions{.max_cars = 8, .max_move = 3, .parking_limit = 8}
+            : rl::mdp::JacksCarRentalOptions{};
+  const int cars = options.max_cars;
+  c.heading("Jack's car rental — Sutton & Barto, Example 4.2 / Figure 4.2",
+            quick ? "--quick: a smaller model, 8 cars a location and moves up to 3"
+                  : "two locations of 20 cars · move ≤ 5 overnight at $2 · $10 a rental · γ = 0.9");
+  c.line("requests Poisson(3) and (4) · returns Poisson(3) and (2), rentable the next day");
+  c.line();
+  const auto build_start = Clock::now();
+  const FiniteMdp mdp = rl::mdp::jacks_car_rental(options);
+  const double build_ms = ms_since(build_start);
+  std::vector<Action> nothing(static_cast<std::size_t>(mdp.num_states()),
+                              rl::mdp::jacks_action(0, options.max_move));
+  std::vector<TabularPolicy> policies;
+  const auto start = Clock::now();
+  const tab::PolicyIterationResult r = tab::policy_iteration(
+      mdp, {.gamma = 0.9}, TabularPolicy::deterministic(mdp, nothing),
+      [&](const tab::PolicyIterationStep& step) { policies.push_back(step.policy); });
+  const double solve_ms = ms_since(start);
+
+  auto grid_table = [&](const std::string& title, auto&& cell) {
+    rl::text::Table table;
+    table.title = c.t(title);
+    table.row_label_header = "#1 \\ #2";
+    for (int n2 = 0; n2 <= cars; ++n2) table.columns.push_back(std::to_string(n2));
+    for (int n1 = cars; n1 >= 0; --n1) {
+      std::vector<rl::text::Cell> row;
+      for (int n2 = 0; n2 <= cars; ++n2) row.push_back(cell(rl::mdp::jacks_state(n1, n2, cars)));
+      table.add_row(std::to_string(n1), std::move(row));
+    }
+    return table;
+  };
+  for (std::size_t k = 0; k < policies.size(); ++k) {
+    c.out.table(grid_table(
+        fmt::format(
+            "Policy {} (π{}): cars moved from #1 to #2 (rows: cars at #1, columns: at #2){}", k, k,
+            k + 1 == policies.size() ? " — stable, optimal" : ""),
+        [&](State s) -> rl::text::Cell {
+          const int move = move_of(mdp, policies[k], s, options.max_move);
+          return move == 0 ? std::string(" .") : fmt::format("{:>2}", move);
+        }));
+    c.pause(fmt::format("π{}", k));
+  }
+  // v of the final policy, as a compact matrix (the table renderer's spacing would not fit 21
+  // three-digit columns into 100); the full-precision numbers go to --csv.
+  rl::text::Table values = grid_table(fmt::format("Value of policy {} (v of π{}, Figure 4.2)",
+                                                  policies.size() - 1, policies.size() - 1),
+                                      [&](State s) -> rl::text::Cell { return r.values[s]; });
+  c.out.csv(values.title, rl::text::to_csv(values));
+  c.line(c.t(values.title + " (rows: cars at #1, columns: at #2)"));
+  std::string header = "      ";
+  for (int n2 = 0; n2 <= cars; ++n2) header += fmt::format("{:>4}", n2);
+  c.line(header);
+  for (int n1 = cars; n1 >= 0; --n1) {
+    std::string row = fmt::format("  {:>2}  ", n1);
+    for (int n2 = 0; n2 <= cars; ++n2) {
+      row += fmt::format("{:>4.0f}", r.values[rl::mdp::jacks_state(n1, n2, cars)]);
+    }
+    c.line(row);
+  }
+  c.line();
+  c.line(
+      fmt::format("  policy iteration from \"move nothing\": {} improvements, {} exact "
+                  "evaluations, {:.0f} ms",
+                  r.improvements, r.iterations, solve_ms));
+  c.line(
+      fmt::format("  (building the model, {} outcomes: {:.0f} ms)", mdp.num_outcomes(), build_ms));
+  c.line();
+  c.notice(fmt::format(
+      "{} improvements and π{} is stable{}. Jack moves cars towards the second location, "
+      "which rents more (Poisson 4) and gets fewer back (Poisson 2); the value ranges from {:.0f} "
+      "to {:.0f}.",
+      r.improvements, r.improvements, quick ? "" : ", as in the book (π₀ … π₄)",
+      r.values.minCoeff(), r.values.maxCoeff()));
+}
+
+// --- Section 6: FrozenLake
+// ------------------------------------------------------------------------
+
+void section_frozen_lake(const Context& c) {
+  const FiniteMdp mdp = rl::mdp::frozen_lake({.size = 4, .slippery = true});
+  // Gymnasium defines no discount; with γ = 1 waiting is free and most of the map ties, so the
+  // lesson's default is 0.99.
+  const double gamma = std::isnan(c.settings.gamma) ? 0.99 : c.settings.gamma;
+  c.heading("FrozenLake 4×4, slippery (Gymnasium FrozenLake-v1)",
+            "SFFF FHFH FFFH HFFG · holes (H) and the goal (G) end the episode · +1 on reaching G");
+  c.line(
+      fmt::format("each move slips to either side with 1/3 · γ = {} (--gamma)", gamma_text(gamma)));
+  c.line();
+  const Solution sol = solve(c, mdp, gamma, kTightTheta);
+  c.line("  " + sol.how);
+  print_optimal(c, mdp, sol, 3);
+  const State start = most_likely_start(mdp);
+  c.line(fmt::format("  v*(start) = {:.4f}{}", sol.values[start],
+                     gamma == 1.0 ? ": the best chance of ever reaching the goal"
+                                  : ": the discounted chance of reaching the goal"));
+  c.line();
+  c.notice(fmt::format(
+      "on slippery ice the best move often points away from the goal or into a wall: from the "
+      "start π* goes {}, so that no slip can lead into a hole. Compare --gamma 1 (waiting is "
+      "free: many states tie and v* is the plain probability of success) with --gamma 0.9.",
+      action_list(mdp, sol.optimal_actions[start])));
+}
+
+// --- A problem of the user's choice
+// ---------------------------------------------------------------
+
+void custom_problem(const Context& c, const FiniteMdp& mdp) {
+  const double gamma = std::isnan(c.settings.gamma) ? mdp.gamma() : c.settings.gamma;
+  c.heading(fmt::format("Dynamic programming on {}", mdp.name()),
+            fmt::format("{} states · {} actions · {} state-action pairs · {} outcomes · γ = {}",
+                        mdp.num_states(), mdp.num_actions(), mdp.num_pairs(), mdp.num_outcomes(),
+                        gamma_text(gamma)));
+  if (mdp.num_states() <= 5000) {
+    section_evaluation(c, mdp, gamma, false);
+    c.pause("policy evaluation");
+  }
+  section_comparison(c, mdp, gamma, false);
+  c.pause("comparison");
+  // Without cycles the lecture's backward induction solves each state once, successors first.
+  try {
+    const rl::tabular::AcyclicSolution acyclic = rl::tabular::solve_acyclic(mdp, gamma);
+    c.heading("Backward induction — the course lecture's road map procedure",
+              "no cycles: start at the terminal states, then solve each state whose successors "
+              "are solved");
+    c.formula("V(s) = max_a Σ_s' p(s'|s,a) [ r + γ V(s') ]   once per state, successors first");
+    std::string order;
+    const std::size_t shown = std::min<std::size_t>(acyclic.order.size(), 12);
+    for (std::size_t i = 0; i < shown; ++i) {
+      const State s = acyclic.order[i];
+      order +=
+          fmt::format("{}{} = {:.4g}", i == 0 ? "" : ", ", mdp.state_name(s), acyclic.values[s]);
+    }
+    if (shown < acyclic.order.size()) order += ", …";
+    c.line("  solved in the order " + order);
+    c.line();
+  } catch (const rl::InvalidModel&) {
+    // A model with cycles: value iteration it is.
+  }
+  c.heading(fmt::format("v* and π* of {}", mdp.name()), "");
+  const Solution sol = solve(c, mdp, gamma, kTightTheta);
+  c.line("  " + sol.how);
+  print_optimal(c, mdp, sol, 2);
+}
+
+int run_lesson_dp(int argc, char** argv) {
+  rl::cli::LessonApp app(
+      "lesson-dp",
+      "Dynamic programming (Sutton & Barto ch. 4): policy evaluation, policy and value iteration, "
+      "the gambler's problem, Jack's car rental, FrozenLake");
+  Settings settings;
+  app.add_choice("--problem", settings.problem,
+                 "Run the lesson on this catalogue problem instead of the book's walk-through",
+                 rl::mdp::problem_names());
+  app.add_text("--map", settings.map_file, "Run it on a gridworld map file instead (see README)");
+  app.add_real("--gamma", settings.gamma,
+               "Discount for FrozenLake (default 0.99) and for --problem/--map (default: the "
+               "problem's own)",
+               0.0, 1.0);
+  app.add_real("--theta", settings.theta,
+               "Stop sweeping when max |Δ| < θ (evaluation and the comparison); the v* pictures "
+               "use 1e-10",
+               1e-15, 1.0);
+  app.add_choice("--method", settings.method, "How v* and π* are computed for the pictures",
+                 kMethods);
+  app.add_text("--state", settings.state,
+               "With --trace: the state whose backups are printed (index or name; default (1,1) "
+               "of Example 4.1, or the start state of --problem/--map)");
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  rl::cli::Output& out = app.out();
+  if (!settings.problem.empty() && !settings.map_file.empty()) {
+    throw rl::InvalidOption("--problem and --map name two problems; give one of them");
+  }
+
+  // Load and check everything the flags name before printing anything.
+  std::optional<FiniteMdp> custom;
+  if (!settings.problem.empty()) custom = rl::mdp::build_problem(settings.problem);
+  if (!settings.map_file.empty()) {
+    custom = rl::mdp::build_gridworld(rl::mdp::load_gridworld_map(settings.map_file));
+  }
+  Context c{.out = out, .settings = settings, .trace_state = std::nullopt};
+  const FiniteMdp traced = custom ? *custom : rl::mdp::small_gridworld_4_1();
+  if (!settings.state.empty()) {
+    const State s = parse_state(traced, settings.state);  // checked even without --trace
+    if (out.trace()) c.trace_state = s;
+  } else if (out.trace()) {
+    c.trace_state = custom ? most_likely_start(*custom) : parse_state(traced, "(1,1)");
+  }
+
+  if (custom) {
+    custom_problem(c, *custom);
+    return 0;
+  }
+  section_evaluation(c, traced, 1.0, true);
+  c.pause("Figure 4.1");
+  c.trace_state.reset();  // --state names a state of Example 4.1
+  section_gridworld_35(c);
+  c.pause("Figures 3.2 and 3.5");
+  section_comparison(c, rl::mdp::sutton_barto_gridworld_3_5(), 0.9, true);
+  c.pause("comparison");
+  section_gambler(c);
+  c.pause("Figure 4.3");
+  section_jacks(c);
+  c.pause("Figure 4.2");
+  section_frozen_lake(c);
+  return 0;
+}
+
+const rl::cli::Registrar registrar{
+    {.name = "lesson-dp",
+     .summary = "dynamic programming: policy evaluation, policy and value iteration",
+     .figure = "S&B Fig 3.2, 3.5, 4.1, 4.2, 4.3",
+     .run = run_lesson_dp,
+     .order = 20}};
+
+}  // namespace

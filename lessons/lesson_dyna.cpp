@@ -1,0 +1,867 @@
+// lesson-dyna: planning with a learned model (Sutton & Barto chapter 8).
+//
+// Sections: Dyna-Q on the Dyna maze, steps per episode for n = 0, 5 and 50 planning steps
+// (Example 8.1, Figure 8.2); the greedy policies of a planning and a non-planning agent after two
+// episodes (Figure 8.3) and the learned values; Dyna-Q against Dyna-Q+ on the blocking maze
+// (Example 8.2, Figure 8.4) and the shortcut maze (Example 8.3, Figure 8.5); prioritized sweeping
+// against Dyna-Q, updates until the greedy path is optimal (Example 8.4). `--map FILE` runs the
+// first two sections on any gridworld map.
+//
+// Averaged experiments run on --threads threads. Run r of a curve draws from its own stream
+// derive_seed(derive_seed(seed, curve), r) and the runs are summed in run order, so the numbers
+// do not depend on the thread count.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/mdp_view.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/grid.hpp"
+#include "lessons/text/style.hpp"
+#include "lessons/text/table.hpp"
+#include "mdp/errors.hpp"
+#include "mdp/gridworld_map.hpp"
+#include "mdp/gridworlds.hpp"
+#include "mdp/mdp_environment.hpp"
+#include "mdp/rng.hpp"
+#include "tabular/changing_environment.hpp"
+#include "tabular/dyna_q.hpp"
+#include "tabular/dyna_q_plus.hpp"
+#include "tabular/episode_loop.hpp"
+#include "tabular/prioritized_sweeping.hpp"
+#include "tabular/update_trace.hpp"
+
+namespace {
+
+using rl::Action;
+using rl::Rng;
+using rl::State;
+using rl::mdp::FiniteMdp;
+using rl::mdp::MdpEnvironment;
+using rl::tabular::DynaQ;
+using rl::tabular::DynaQPlus;
+using rl::tabular::PrioritizedSweeping;
+using rl::tabular::Update;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Settings {
+  int episodes = 50;        // Figure 8.2: episodes per run
+  int runs = 30;            // runs of every averaged curve (Figure 8.2: 30)
+  double alpha = kNaN;      // NaN: 0.1 on the Dyna maze (the book's), 1 on the other mazes
+  double epsilon = 0.1;     // ε of every agent's ε-greedy behaviour
+  double gamma = kNaN;      // NaN: the problem's own (0.95 for every maze here)
+  std::string map_file;     // --map FILE: Figures 8.2 and 8.3 on this map
+  int planning_steps = -1;  // −1: each figure's own n (0, 5, 50 / 10 / 50 / 5)
+  double kappa = kNaN;      // NaN: κ = 1e-4 (blocking maze), 1e-3 (shortcut maze)
+  int threads = 2;
+};
+
+// Curves, numbered for their random streams.
+enum Curve : std::uint64_t {
+  kStepsPerEpisode = 100,
+  kPolicies = 200,
+  kBlocking = 300,
+  kShortcut = 400,
+  kSweeping = 500,
+};
+
+// The problem of the first two sections: the Dyna maze, or a map.
+struct Problem {
+  FiniteMdp mdp;
+  double gamma = 0.95;
+  int max_steps = 100000;  // per episode, a guard against episodes that never end
+  bool stochastic = false;
+  std::vector<std::string> warnings;
+  bool is_dyna_maze = true;  // not a --map
+};
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+
+// Text with Greek letters and symbols, spelled in ASCII with --ascii.
+std::string styled(const rl::cli::Output& out, std::string s) {
+  if (out.style().unicode) return s;
+  for (std::size_t at = s.find("κ√τ"); at != std::string::npos; at = s.find("κ√τ", at)) {
+    s.replace(at, std::string("κ√τ").size(), "kappa sqrt(tau)");
+  }
+  for (std::size_t at = s.find("κ"); at != std::string::npos; at = s.find("κ", at)) {
+    s.replace(at, std::string("κ").size(), "kappa");
+  }
+  return rl::text::to_ascii(s);
+}
+
+std::string number(double x) {
+  return fmt::format("{:g}", x);
+}
+
+// The vectors that run(r, result) fills for r = 0 .. runs−1 (each `size` entries, zeroed), the
+// runs spread over `threads` threads.
+std::vector<std::vector<double>> per_run(
+    int runs, int size, int threads, const std::function<void(int, std::vector<double>&)>& run) {
+  std::vector<std::vector<double>> results(static_cast<std::size_t>(runs),
+                                           std::vector<double>(static_cast<std::size_t>(size)));
+  const int workers = std::max(1, std::min(threads, runs));
+  auto work = [&](int part) {
+    for (int r = part; r < runs; r += workers) run(r, results[static_cast<std::size_t>(r)]);
+  };
+  std::vector<std::thread> pool;
+  for (int part = 1; part < workers; ++part) pool.emplace_back(work, part);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  return results;
+}
+
+// Their mean, summed in run order, so it does not depend on the thread count.
+std::vector<double> mean_over_runs(int runs, int size, int threads,
+                                   const std::function<void(int, std::vector<double>&)>& run) {
+  std::vector<double> mean(static_cast<std::size_t>(size), 0.0);
+  for (const std::vector<double>& r : per_run(runs, size, threads, run)) {
+    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += r[i];
+  }
+  for (double& m : mean) m /= static_cast<double>(runs);
+  return mean;
+}
+
+Rng run_rng(const rl::cli::Output& out, std::uint64_t curve, int run) {
+  return Rng(rl::derive_seed(rl::derive_seed(out.seed(), curve), static_cast<std::uint64_t>(run)));
+}
+
+int block_width(const std::string& block) {
+  int width = 0;
+  for (const std::string& line : rl::text::split_lines(block)) {
+    width = std::max(width, rl::text::display_width(line));
+  }
+  return width;
+}
+
+// Prints blocks side by side, as many on a line as fit in 100 columns.
+void print_blocks(rl::cli::Output& out, const std::vector<std::string>& blocks) {
+  std::vector<std::string> line;
+  int width = 0;
+  for (const std::string& block : blocks) {
+    const int w = block_width(block);
+    if (!line.empty() && width + 4 + w > 100) {
+      out.print(rl::text::side_by_side(line, 4));
+      out.line();
+      line.clear();
+      width = 0;
+    }
+    width += (line.empty() ? 0 : 4) + w;
+    line.push_back(block);
+  }
+  if (!line.empty()) out.print(rl::text::side_by_side(line, 4));
+  out.line();
+}
+
+// The states with d0(s) > 0.
+std::vector<State> start_states(const FiniteMdp& mdp) {
+  std::vector<State> starts;
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    if (mdp.start_distribution()(s) > 0.0) starts.push_back(s);
+  }
+  return starts;
+}
+
+// Fewest steps from s to a terminal state along outcomes of positive probability (breadth-first
+// search backwards from the terminals); −1 where no terminal can be reached.
+std::vector<int> steps_to_terminal(const FiniteMdp& mdp) {
+  const int n = mdp.num_states();
+  std::vector<std::vector<State>> predecessors(static_cast<std::size_t>(n));
+  for (State s = 0; s < n; ++s) {
+    for (const Action a : mdp.legal_actions(s)) {
+      for (const rl::mdp::Outcome& o : mdp.outcomes(s, a)) {
+        if (o.prob > 0.0) predecessors[static_cast<std::size_t>(o.next)].push_back(s);
+      }
+    }
+  }
+  std::vector<int> dist(static_cast<std::size_t>(n), -1);
+  std::deque<State> frontier;
+  for (State s = 0; s < n; ++s) {
+    if (mdp.is_terminal(s)) {
+      dist[static_cast<std::size_t>(s)] = 0;
+      frontier.push_back(s);
+    }
+  }
+  while (!frontier.empty()) {
+    const State s = frontier.front();
+    frontier.pop_front();
+    for (const State p : predecessors[static_cast<std::size_t>(s)]) {
+      if (dist[static_cast<std::size_t>(p)] >= 0) continue;
+      dist[static_cast<std::size_t>(p)] = dist[static_cast<std::size_t>(s)] + 1;
+      frontier.push_back(p);
+    }
+  }
+  return dist;
+}
+
+// Steps of the greedy path (first maximum on ties) from `start` in a deterministic maze; −1 when
+// it loops.
+int greedy_path_length(const FiniteMdp& mdp, const rl::mdp::ActionValues& q, State start) {
+  State s = start;
+  for (int t = 0; t <= mdp.num_states(); ++t) {
+    if (mdp.is_terminal(s)) return t;
+    Action best = mdp.legal_actions(s).front();
+    for (const Action a : mdp.legal_actions(s)) {
+      if (q(s, a) > q(s, best)) best = a;
+    }
+    s = mdp.outcomes(s, best).front().next;
+  }
+  return -1;
+}
+
+// Greedy arrows as in Figure 8.3: no arrow where all of a state's action values are equal.
+std::vector<std::uint16_t> policy_arrows(const FiniteMdp& mdp, const rl::mdp::ActionValues& q) {
+  std::vector<std::vector<Action>> chosen(static_cast<std::size_t>(mdp.num_states()));
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    const auto legal = mdp.legal_actions(s);
+    if (legal.empty()) continue;
+    double best = q(s, legal.front());
+    double worst = best;
+    for (const Action a : legal) {
+      best = std::max(best, q(s, a));
+      worst = std::min(worst, q(s, a));
+    }
+    if (best == worst) continue;
+    for (const Action a : legal) {
+      if (q(s, a) == best) chosen[static_cast<std::size_t>(s)].push_back(a);
+    }
+  }
+  return rl::cli::arrows_on_grid(mdp, chosen);
+}
+
+// max_a Q(s, a) per state (0 for terminal states).
+rl::mdp::Values state_values(const FiniteMdp& mdp, const rl::mdp::ActionValues& q) {
+  rl::mdp::Values v = rl::mdp::Values::Zero(mdp.num_states());
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    const auto legal = mdp.legal_actions(s);
+    if (legal.empty()) continue;
+    double best = q(s, legal.front());
+    for (const Action a : legal) best = std::max(best, q(s, a));
+    v(s) = best;
+  }
+  return v;
+}
+
+// The map alone: labels, walls and terminals, no arrows.
+std::string layout(const FiniteMdp& mdp, const std::string& title, const rl::text::Style& style) {
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  const std::vector<std::uint16_t> none(static_cast<std::size_t>(shape.rows * shape.cols), 0);
+  return rl::text::render_policy_grid(shape, none, title, style);
+}
+
+// A trace line's labels: state names and arrows for the move actions.
+rl::tabular::TraceLabels trace_labels(const rl::cli::Output& out, const FiniteMdp& mdp) {
+  return {.state = [&mdp](State s) { return mdp.state_name(s); },
+          .action =
+              [&mdp, &out](Action a) {
+                const std::string name = mdp.action_name(a);
+                if (name == "up") return std::string(out.glyph("↑", "^"));
+                if (name == "down") return std::string(out.glyph("↓", "v"));
+                if (name == "left") return std::string(out.glyph("←", "<"));
+                if (name == "right") return std::string(out.glyph("→", ">"));
+                return name;
+              },
+          .unicode = out.style().unicode,
+          .precision = 4};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Example 8.1, Figure 8.2: steps per episode for n = 0, 5, 50
+
+std::vector<int> figure_8_2_planning(const Settings& s) {
+  if (s.planning_steps < 0) return {0, 5, 50};
+  if (s.planning_steps == 0) return {0};
+  return {0, s.planning_steps};
+}
+
+void print_steps_per_episode(rl::cli::Output& out, const Problem& p, const Settings& s,
+                             double alpha) {
+  const std::vector<int> ns = figure_8_2_planning(s);
+  std::string n_list;
+  for (const int n : ns) n_list += (n_list.empty() ? "" : ", ") + std::to_string(n);
+  out.heading("Dyna-Q: steps per episode (S&B Example 8.1, Figure 8.2)");
+  if (p.is_dyna_maze) {
+    out.line(fmt::format("  {}: from S to G, +1 on reaching G and 0 otherwise.", p.mdp.name()));
+  } else {
+    out.line(fmt::format("  {}:", p.mdp.name()));
+    out.line("  from the start to a terminal cell, with the map's rewards.");
+  }
+  out.line("  Q starts at 0 and ties are broken at random.");
+  out.line(styled(out, fmt::format("  γ = {}, α = {}, ε = {}; {} episodes, mean of {} runs; "
+                                   "n = {} planning steps.",
+                                   number(p.gamma), number(alpha), number(s.epsilon), s.episodes,
+                                   s.runs, n_list)));
+  out.line();
+  out.formula(styled(out,
+                     "direct RL:  Q(S,A) ← Q(S,A) + α [ R + γ max_a Q(S′,a) − Q(S,A) ]     (6.8)\n"
+                     "    model:      Model(S,A) ← R, S′           (the world is deterministic)\n"
+                     "    planning:   n times: S ← a random observed state, A ← an action taken "
+                     "in S,\n"
+                     "                R, S′ ← Model(S,A),  and the same Q-learning update"));
+
+  std::vector<std::vector<double>> curves;
+  int truncated = 0;
+  std::vector<int> truncated_per_run(static_cast<std::size_t>(s.runs) * ns.size(), 0);
+  for (std::size_t k = 0; k < ns.size(); ++k) {
+    curves.push_back(
+        mean_over_runs(s.runs, s.episodes, s.threads, [&](int r, std::vector<double>& steps) {
+          MdpEnvironment env(p.mdp);
+          Rng rng = run_rng(out, kStepsPerEpisode + static_cast<std::uint64_t>(ns[k]), r);
+          DynaQ agent(
+              env,
+              {.alpha = alpha, .gamma = p.gamma, .epsilon = s.epsilon, .planning_steps = ns[k]});
+          for (int e = 0; e < s.episodes; ++e) {
+            const rl::tabular::EpisodeStats stats =
+                rl::tabular::run_episode(env, agent, rng, {.max_steps = p.max_steps});
+            steps[static_cast<std::size_t>(e)] = stats.steps;
+            if (stats.truncated)
+              ++truncated_per_run[k * static_cast<std::size_t>(s.runs) +
+                                  static_cast<std::size_t>(r)];
+          }
+        }));
+  }
+  for (const int t : truncated_per_run) truncated += t;
+
+  std::vector<rl::text::Series> series;
+  for (std::size_t k = 0; k < ns.size(); ++k) {
+    rl::text::Series line{.name = fmt::format("{} planning steps", ns[k]), .y = {}, .x = {}};
+    for (int e = 1; e < s.episodes; ++e) {  // from episode 2, as in the book
+      line.x.push_back(e + 1);
+      line.y.push_back(curves[k][static_cast<std::size_t>(e)]);
+    }
+    series.push_back(std::move(line));
+  }
+  if (s.episodes >= 2) {
+    out.chart(series, {.title = fmt::format("Steps per episode (episodes 2-{}, mean of {} runs)",
+                                            s.episodes, s.runs),
+                       .x_label = "episode",
+                       .y_label = "steps per episode",
+                       .height = 14});
+  }
+
+  rl::text::Table table;
+  table.title = "Mean steps per episode (Figure 8.2)";
+  table.row_label_header = "episode";
+  for (const int n : ns) table.columns.push_back(fmt::format("n = {}", n));
+  table.default_precision = 1;
+  for (const int e : {1, 2, 3, 4, 5, 10, 20, 30, 40, 50, 100, 200, 500, 1000}) {
+    if (e > s.episodes) break;
+    std::vector<rl::text::Cell> row;
+    for (std::size_t k = 0; k < ns.size(); ++k) row.emplace_back(curves[k][e - 1]);
+    table.add_row(std::to_string(e), std::move(row));
+  }
+  if (s.episodes > 50 && s.episodes != 100 && s.episodes != 200 && s.episodes != 500 &&
+      s.episodes != 1000) {
+    std::vector<rl::text::Cell> row;
+    for (std::size_t k = 0; k < ns.size(); ++k) row.emplace_back(curves[k].back());
+    table.add_row(std::to_string(s.episodes), std::move(row));
+  }
+  out.table(table);
+  if (truncated > 0) {
+    out.line(fmt::format("  {} episodes were cut at the {}-step limit.", truncated, p.max_steps));
+  }
+  out.pause("Figure 8.2");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 8.3: the greedy policies after two episodes; the learned values at the end
+
+void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, double alpha) {
+  const int n = s.planning_steps > 0 ? s.planning_steps : 50;
+  const int shown = std::min(2, s.episodes);
+  out.heading("Policies of a non-planning and a planning agent (S&B Figure 8.3)");
+  out.line(
+      fmt::format("  One run each, n = 0 and n = {}, the settings above. Arrows show the "
+                  "greedy actions, none where",
+                  n));
+  out.line(
+      fmt::format("  all of a state's action values are still equal. Both then learn on "
+                  "to episode {}{}.",
+                  s.episodes, out.options().step ? " (--step: a picture per episode)" : ""));
+  if (out.trace()) {
+    out.line(
+        fmt::format("  --trace: every update of the first {} episodes, real and planned.", shown));
+  }
+  out.line();
+
+  MdpEnvironment env0(p.mdp);
+  MdpEnvironment envn(p.mdp);
+  Rng rng0 = run_rng(out, kPolicies, 0);
+  Rng rngn = run_rng(out, kPolicies, 1);
+  DynaQ plain(env0, {.alpha = alpha, .gamma = p.gamma, .epsilon = s.epsilon, .planning_steps = 0});
+  DynaQ planner(envn,
+                {.alpha = alpha, .gamma = p.gamma, .epsilon = s.epsilon, .planning_steps = n});
+  const rl::tabular::TraceLabels labels = trace_labels(out, p.mdp);
+  bool tracing = out.trace();
+  // The planning updates of a step happen inside update(), before the loop reports the real
+  // one: keep them and print them after it, in the order of the book's box.
+  std::vector<std::string> planned;
+  planner.set_planning_observer([&](const Update& u) {
+    if (tracing) planned.push_back("      plan  " + rl::tabular::format_update(u, labels));
+  });
+  auto trace_real = [&](std::string who) {
+    return [&, who = std::move(who)](const rl::tabular::StepInfo& info) {
+      if (!tracing) return;
+      out.line(fmt::format("  {} real  {}", who, rl::tabular::format_update(info.update, labels)));
+      for (const std::string& line : planned) out.line(line);
+      planned.clear();
+    };
+  };
+  const rl::text::GridShape shape = rl::cli::grid_shape(p.mdp);
+  auto policies = [&](int episode, int steps0, int stepsn) {
+    print_blocks(
+        out,
+        {rl::text::render_policy_grid(
+             shape, policy_arrows(p.mdp, plain.q()),
+             fmt::format("n = 0 after episode {} ({} steps)", episode, steps0), out.style()),
+         rl::text::render_policy_grid(
+             shape, policy_arrows(p.mdp, planner.q()),
+             fmt::format("n = {} after episode {} ({} steps)", n, episode, stepsn), out.style())});
+  };
+  for (int e = 1; e <= s.episodes; ++e) {
+    tracing = out.trace() && e <= shown;
+    if (tracing) out.line(fmt::format("episode {}, n = 0:", e));
+    const int steps0 = rl::tabular::run_episode_with(env0, plain, rng0, trace_real("n=0"),
+                                                     {.max_steps = p.max_steps}, e - 1)
+                           .steps;
+    if (tracing) out.line(fmt::format("episode {}, n = {}:", e, n));
+    const int stepsn =
+        rl::tabular::run_episode_with(envn, planner, rngn, trace_real(fmt::format("n={}", n)),
+                                      {.max_steps = p.max_steps}, e - 1)
+            .steps;
+    if (e == shown || out.options().step) {
+      policies(e, steps0, stepsn);
+      out.pause(fmt::format("episode {}", e));
+    }
+  }
+  tracing = false;
+
+  // The learned values and policy of the planning agent, with fewer digits if the grid is wide.
+  const std::string title = styled(
+      out, fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n, s.episodes));
+  const std::vector<double> values =
+      rl::cli::values_on_grid(p.mdp, state_values(p.mdp, planner.q()));
+  const std::vector<std::uint16_t> arrows = policy_arrows(p.mdp, planner.q());
+  std::string picture;
+  for (int precision = 3; precision >= 0; --precision) {
+    picture = rl::text::render_value_policy_grid(
+        shape, values, arrows, {.title = title, .precision = precision, .heat = true}, out.style());
+    if (block_width(picture) <= 100) break;
+  }
+  if (block_width(picture) <= 100) {
+    out.print(picture);
+  } else {
+    out.line(
+        fmt::format("  ({} columns are too many to draw the values in 100 columns.)", shape.cols));
+  }
+  out.line();
+  out.line(styled(out, fmt::format("  {} Q backups for n = {} ({} real steps), {} for n = 0.",
+                                   planner.updates(), n, planner.real_steps(), plain.updates())));
+  out.line();
+  out.pause("Figure 8.3");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Examples 8.2 and 8.3, Figures 8.4 and 8.5: a world that changes
+
+struct ChangingMaze {
+  bool blocking;  // Example 8.2; otherwise the shortcut maze of Example 8.3
+  int total_steps;
+  int switch_step;
+  int planning_steps;
+  double kappa;
+};
+
+void print_changing_maze(rl::cli::Output& out, const ChangingMaze& m, const Settings& s,
+                         double alpha) {
+  using rl::mdp::DynaMazeVariant;
+  const FiniteMdp before = rl::mdp::dyna_maze(m.blocking ? DynaMazeVariant::blocking_before
+                                                         : DynaMazeVariant::shortcut_before);
+  const FiniteMdp after = rl::mdp::dyna_maze(m.blocking ? DynaMazeVariant::blocking_after
+                                                        : DynaMazeVariant::shortcut_after);
+  const double gamma = std::isnan(s.gamma) ? before.gamma() : s.gamma;
+  const std::string what = m.blocking ? "blocking maze (S&B Example 8.2, Figure 8.4)"
+                                      : "shortcut maze (S&B Example 8.3, Figure 8.5)";
+  out.heading("Dyna-Q and Dyna-Q+ on the " + what);
+  out.line(
+      fmt::format("  From S to G, +1 at G, {} time steps, episode after episode. After "
+                  "step {} the wall moves:",
+                  m.total_steps, m.switch_step));
+  out.line(m.blocking ? "  the short way round on the right is blocked, a longer one opens on "
+                        "the left."
+                      : "  a shortcut opens on the right, and the long way on the left stays "
+                        "open.");
+  out.line(styled(out, fmt::format("  n = {}, α = {} (the maze is deterministic), ε = {}, γ = {}, "
+                                   "κ = {};",
+                                   m.planning_steps, number(alpha), number(s.epsilon),
+                                   number(gamma), number(m.kappa))));
+  out.line(
+      fmt::format("  mean of {} runs. (The switch waits for the episode under way to end: "
+                  "the agent may stand",
+                  s.runs));
+  out.line("  where the new wall goes.)");
+  out.line();
+  out.formula(styled(out,
+                     "Dyna-Q+:  Q(S,A) ← Q(S,A) + α [ R + κ√τ + γ max_a Q(S′,a) − Q(S,A) ]"
+                     "\n"
+                     "    τ = time steps since (S,A) was last tried for real. Actions never "
+                     "tried in an observed\n"
+                     "    state are planned too, as leading back to it with reward 0 (the "
+                     "book's footnote)."));
+  print_blocks(out, {layout(before, fmt::format("steps 1-{}", m.switch_step), out.style()),
+                     layout(after, fmt::format("steps {}-{}", m.switch_step + 1, m.total_steps),
+                            out.style())});
+
+  const rl::tabular::ChangingEnvironmentOptions change{.total_steps = m.total_steps,
+                                                       .switch_step = m.switch_step};
+  const std::uint64_t curve = m.blocking ? kBlocking : kShortcut;
+  // Every action is legal in every state for the agents: a wall cell of one maze is a free cell
+  // of the other (the mazes share their state numbers), and the agents keep their tables.
+  const int states = before.num_states();
+  const int actions = before.num_actions();
+  const std::vector<double> dyna =
+      mean_over_runs(s.runs, m.total_steps, s.threads, [&](int r, std::vector<double>& result) {
+        MdpEnvironment env_before(before);
+        MdpEnvironment env_after(after);
+        Rng rng = run_rng(out, curve, r);
+        DynaQ agent(states, actions,
+                    {.alpha = alpha,
+                     .gamma = gamma,
+                     .epsilon = s.epsilon,
+                     .planning_steps = m.planning_steps});
+        result =
+            rl::tabular::cumulative_reward_with_change(env_before, env_after, agent, rng, change);
+      });
+  const std::vector<double> plus =
+      mean_over_runs(s.runs, m.total_steps, s.threads, [&](int r, std::vector<double>& result) {
+        MdpEnvironment env_before(before);
+        MdpEnvironment env_after(after);
+        Rng rng = run_rng(out, curve + 1, r);
+        DynaQPlus agent(states, actions,
+                        {.alpha = alpha,
+                         .gamma = gamma,
+                         .epsilon = s.epsilon,
+                         .planning_steps = m.planning_steps,
+                         .kappa = m.kappa});
+        result =
+            rl::tabular::cumulative_reward_with_change(env_before, env_after, agent, rng, change);
+      });
+
+  // Every 10th step (and the last) is plenty for a chart 90 columns wide.
+  auto thin = [&](const std::vector<double>& y, const std::string& name) {
+    rl::text::Series line{.name = name, .y = {}, .x = {}};
+    for (int t = 0; t < m.total_steps; ++t) {
+      if ((t + 1) % 10 != 0 && t + 1 != m.total_steps) continue;
+      line.x.push_back(t + 1);
+      line.y.push_back(y[static_cast<std::size_t>(t)]);
+    }
+    return line;
+  };
+  out.chart({thin(dyna, "Dyna-Q"), thin(plus, "Dyna-Q+")},
+            {.title = fmt::format("Cumulative reward on the {} maze (mean of {} runs)",
+                                  m.blocking ? "blocking" : "shortcut", s.runs),
+             .x_label = "time steps",
+             .y_label = "cumulative reward",
+             .height = 14});
+
+  rl::text::Table table;
+  table.title =
+      fmt::format("Cumulative reward on the {} maze", m.blocking ? "blocking" : "shortcut");
+  table.row_label_header = "agent";
+  table.columns = {fmt::format("at step {}", m.switch_step),
+                   fmt::format("at step {}", m.total_steps),
+                   fmt::format("last {} steps", std::min(1000, m.total_steps))};
+  table.default_precision = 1;
+  const std::size_t last = static_cast<std::size_t>(m.total_steps - 1);
+  const std::size_t window_start = static_cast<std::size_t>(m.total_steps - 1000);
+  auto row = [&](const std::vector<double>& y) {
+    const double at_switch =
+        m.switch_step > 0 ? y[static_cast<std::size_t>(m.switch_step - 1)] : 0.0;
+    const double before_window = m.total_steps > 1000 ? y[window_start - 1] : 0.0;
+    return std::vector<rl::text::Cell>{at_switch, y[last], y[last] - before_window};
+  };
+  table.add_row("Dyna-Q", row(dyna));
+  table.add_row("Dyna-Q+", row(plus));
+  out.table(table);
+  out.pause(m.blocking ? "Figure 8.4" : "Figure 8.5");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Example 8.4: prioritized sweeping against Dyna-Q
+
+// The Dyna maze at a finer grid: every cell becomes rows × cols cells (S at the top left of its
+// block, G at the top right of its block, the maze's corner).
+FiniteMdp scaled_dyna_maze(int rows, int cols) {
+  rl::mdp::GridworldMap map = rl::mdp::dyna_maze_map();
+  std::vector<std::string> grid;
+  for (std::size_t r = 0; r < map.grid.size(); ++r) {
+    for (int i = 0; i < rows; ++i) {
+      std::string line;
+      for (const char c : map.grid[r]) {
+        for (int j = 0; j < cols; ++j) {
+          char cell = c;
+          if (c == 'S' && !(i == 0 && j == 0)) cell = '.';
+          if (c == 'G' && !(i == 0 && j == cols - 1)) cell = '.';
+          line += cell;
+        }
+      }
+      grid.push_back(std::move(line));
+    }
+  }
+  map.grid = std::move(grid);
+  map.name = fmt::format("Dyna maze x{}", rows * cols);
+  return rl::mdp::build_gridworld(map);
+}
+
+// The median of the runs' counts; a run that never got there (NaN) counts as larger than any.
+// NaN when half of the runs or more never got there.
+double median_of_runs(std::vector<double> counts) {
+  std::sort(counts.begin(), counts.end(), [](double a, double b) {
+    return std::isnan(b) ? !std::isnan(a) : (!std::isnan(a) && a < b);
+  });
+  const std::size_t n = counts.size();
+  const double upper = counts[n / 2];
+  if (n % 2 == 1) return upper;
+  return 0.5 * (counts[n / 2 - 1] + upper);  // NaN if either is
+}
+
+void print_prioritized_sweeping(rl::cli::Output& out, const Settings& s, double alpha) {
+  const int n = s.planning_steps > 0 ? s.planning_steps : 5;
+  const int runs = s.runs;
+  constexpr int kMaxEpisodes = 5000;
+  std::vector<std::pair<int, int>> scales = {{1, 1}, {1, 2}, {2, 2}};
+  if (out.quick()) scales.resize(2);
+  out.heading("Prioritized sweeping against Dyna-Q (S&B Example 8.4)");
+  out.line(
+      "  The Dyna maze at finer grids (each cell split in two, then in four). Count the Q "
+      "backups until");
+  out.line(
+      "  the greedy path from S is as short as breadth-first search says: the median over "
+      "the runs.");
+  out.line(styled(out, fmt::format("  Both make at most n = {} updates per real step; α = {} (the "
+                                   "maze is deterministic),",
+                                   n, number(alpha))));
+  out.line(styled(out, fmt::format("  ε = {}, θ = 1e-4; {} runs, each at most {} episodes.",
+                                   number(s.epsilon), runs, kMaxEpisodes)));
+  out.line();
+  out.formula(styled(out,
+                     "real step:  Model(S,A) ← R, S′;  P ← | R + γ max_a Q(S′,a) − Q(S,A) |\n"
+                     "                if P > θ, queue (S,A) (a queued pair keeps the higher "
+                     "priority)\n"
+                     "    n times:    back up the first pair (S,A) of the queue by (6.8), then "
+                     "queue each\n"
+                     "                (s,a) the model says leads to S, if | r + γ max_a Q(S,a) − "
+                     "Q(s,a) | > θ"));
+
+  rl::text::Table table;
+  table.title = "Q backups until the greedy path is optimal (Example 8.4, median of the runs)";
+  table.row_label_header = "maze";
+  table.columns = {"states", "shortest path", "Dyna-Q", "prioritized", "ratio"};
+  table.precision = {0, 0, 0, 0, 1};
+  std::vector<std::string> bar_labels;
+  std::vector<double> bars;
+  int missed = 0;
+  for (std::size_t k = 0; k < scales.size(); ++k) {
+    const FiniteMdp maze = scaled_dyna_maze(scales[k].first, scales[k].second);
+    const double gamma = std::isnan(s.gamma) ? maze.gamma() : s.gamma;
+    const State start = start_states(maze).front();
+    const int optimal = steps_to_terminal(maze)[static_cast<std::size_t>(start)];
+    // Per run: the backups of Dyna-Q and of prioritized sweeping (NaN: not within the limit).
+    const std::vector<std::vector<double>> counts =
+        per_run(runs, 2, s.threads, [&](int r, std::vector<double>& result) {
+          MdpEnvironment env(maze);
+          auto until_optimal = [&](auto& agent, Rng& rng) {
+            for (int e = 0; e < kMaxEpisodes; ++e) {
+              if (greedy_path_length(maze, agent.q(), start) == optimal) {
+                return static_cast<double>(agent.updates());
+              }
+              rl::tabular::run_episode(env, agent, rng, {.max_steps = 1'000'000});
+            }
+            return kNaN;
+          };
+          Rng rng = run_rng(out, kSweeping + 10 * k, r);
+          DynaQ dyna(env,
+                     {.alpha = alpha, .gamma = gamma, .epsilon = s.epsilon, .planning_steps = n});
+          result[0] = until_optimal(dyna, rng);
+          Rng rng_ps = run_rng(out, kSweeping + 10 * k + 1, r);
+          PrioritizedSweeping sweeping(env, {.alpha = alpha,
+                                             .gamma = gamma,
+                                             .epsilon = s.epsilon,
+                                             .planning_steps = n,
+                                             .theta = 1e-4});
+          result[1] = until_optimal(sweeping, rng_ps);
+        });
+    std::vector<double> dyna_counts;
+    std::vector<double> sweep_counts;
+    for (const std::vector<double>& c : counts) {
+      dyna_counts.push_back(c[0]);
+      sweep_counts.push_back(c[1]);
+      missed += (std::isnan(c[0]) ? 1 : 0) + (std::isnan(c[1]) ? 1 : 0);
+    }
+    const double dyna = median_of_runs(dyna_counts);
+    const double sweep = median_of_runs(sweep_counts);
+    const std::string name = fmt::format("{}x{}", maze.grid()->rows, maze.grid()->cols);
+    table.add_row(name, {static_cast<double>(maze.num_states()), static_cast<double>(optimal), dyna,
+                         sweep, dyna / sweep});
+    bar_labels.push_back(name + " Dyna-Q");
+    bars.push_back(dyna);
+    bar_labels.push_back(name + " prioritized");
+    bars.push_back(sweep);
+  }
+  out.table(table);
+  if (missed > 0) {
+    out.line(
+        fmt::format("  {} runs did not find the optimal path within {} episodes (counted "
+                    "as more than any other).",
+                    missed, kMaxEpisodes));
+  }
+  out.print(rl::text::render_bar_chart(
+      bar_labels, bars, {.title = "Q backups until optimal (median)", .width = 60, .precision = 0},
+      out.style()));
+  out.line();
+  out.pause("Example 8.4");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+Problem make_problem(const Settings& s) {
+  const rl::mdp::GridworldMap map =
+      s.map_file.empty() ? rl::mdp::dyna_maze_map() : rl::mdp::load_gridworld_map(s.map_file);
+  Problem p{.mdp = rl::mdp::build_gridworld(map),
+            .gamma = 0.95,
+            .max_steps = 100000,
+            .stochastic = false,
+            .warnings = {},
+            .is_dyna_maze = s.map_file.empty()};
+  if (!s.map_file.empty()) p.warnings = rl::mdp::validate_gridworld(map);
+  if (map.time_limit > 0) p.max_steps = map.time_limit;
+  p.gamma = std::isnan(s.gamma) ? p.mdp.gamma() : s.gamma;
+  // Episodes must be able to end: every start state needs a way to a terminal state.
+  const std::vector<int> dist = steps_to_terminal(p.mdp);
+  for (const State start : start_states(p.mdp)) {
+    if (dist[static_cast<std::size_t>(start)] < 0) {
+      throw rl::InvalidOption(fmt::format(
+          "--map {}: no terminal state can be reached from the start state {}; Dyna-Q's "
+          "episodes would never end (allowed: a map with a reachable G or H)",
+          s.map_file, p.mdp.state_name(start)));
+    }
+  }
+  for (State x = 0; x < p.mdp.num_states(); ++x) {
+    for (const Action a : p.mdp.legal_actions(x)) {
+      if (p.mdp.outcomes(x, a).size() > 1) p.stochastic = true;
+    }
+  }
+  return p;
+}
+
+int run_lesson_dyna(int argc, char** argv) {
+  rl::cli::LessonApp app("lesson-dyna",
+                         "Planning with a learned model: Dyna-Q on the Dyna maze, Dyna-Q+ on the "
+                         "blocking and shortcut mazes, prioritized sweeping");
+  Settings s;
+  app.add_count("--episodes", s.episodes, "Episodes of Figures 8.2 and 8.3", 1, 100000);
+  app.add_count("--runs", s.runs, "Runs averaged in every curve and table", 1, 100000);
+  app.add_real("--alpha", s.alpha,
+               "Step size (default: 0.1 on the Dyna maze, 1 on the changing and finer mazes)", 1e-6,
+               1.0);
+  app.add_probability("--epsilon", s.epsilon, "Exploration of every agent's epsilon-greedy policy");
+  app.add_probability("--gamma", s.gamma, "Discount (default: each maze's own, 0.95)");
+  app.add_text("--map", s.map_file, "Figures 8.2 and 8.3 on this gridworld map file (see README)");
+  app.add_count("--planning-steps", s.planning_steps,
+                "n for every agent (default: 0/5/50, 50, 10, 50 and 5 in the five sections)", 0,
+                100000);
+  app.add_real("--kappa", s.kappa, "Dyna-Q+ bonus weight (default: 1e-4 blocking, 1e-3 shortcut)",
+               0.0, 1000.0);
+  app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  rl::cli::Output& out = app.out();
+  if (out.quick()) {
+    s.runs = std::min(s.runs, 5);
+    s.episodes = std::min(s.episodes, 20);
+  }
+
+  // Load and check everything before printing anything.
+  const Problem problem = make_problem(s);
+  const double maze_alpha = std::isnan(s.alpha) ? 0.1 : s.alpha;
+  const double other_alpha = std::isnan(s.alpha) ? 1.0 : s.alpha;
+
+  out.heading(
+      "Planning and learning with tabular methods (Sutton & Barto, chapter 8)",
+      "Dyna: learn a model from real experience and replay it to improve Q between real steps");
+  for (const std::string& warning : problem.warnings) out.line("warning: " + warning);
+  if (problem.stochastic) {
+    out.line(styled(out,
+                    "note: this map is stochastic, and the tabular model keeps only the last "
+                    "outcome seen"));
+    out.line("  of each (s,a): Dyna-Q as in §8.2 assumes a deterministic world.");
+  }
+  print_steps_per_episode(out, problem, s, maze_alpha);
+  print_policies(out, problem, s, maze_alpha);
+  if (!s.map_file.empty()) {
+    out.notice(
+        "with n = 0 each real step updates only its own pair, so what the agent learns creeps "
+        "back one cell per episode; with planning, every remembered step is replayed n times "
+        "per real step and the values spread over the whole map within an episode or two. The "
+        "other sections (changing mazes, prioritized sweeping) run without --map.");
+    return 0;
+  }
+  const int n_blocking = s.planning_steps >= 0 ? s.planning_steps : 10;
+  const int n_shortcut = s.planning_steps >= 0 ? s.planning_steps : 50;
+  print_changing_maze(out,
+                      {.blocking = true,
+                       .total_steps = 3000,
+                       .switch_step = 1000,
+                       .planning_steps = n_blocking,
+                       .kappa = std::isnan(s.kappa) ? 1e-4 : s.kappa},
+                      s, other_alpha);
+  print_changing_maze(out,
+                      {.blocking = false,
+                       .total_steps = 6000,
+                       .switch_step = 3000,
+                       .planning_steps = n_shortcut,
+                       .kappa = std::isnan(s.kappa) ? 1e-3 : s.kappa},
+                      s, other_alpha);
+  if (s.planning_steps == 0) {
+    out.line(
+        "  (Example 8.4 is skipped: prioritized sweeping changes Q only in planning, so it "
+        "needs n >= 1.)");
+  } else {
+    print_prioritized_sweeping(out, s, other_alpha);
+  }
+  out.notice(
+      "episode 1 takes hundreds of steps for every n: until G is first reached every reward is "
+      "0 and nothing can be learned. In episode 2 the non-planning agent has moved the reward "
+      "one step back, while the planning agent has replayed its model enough to know the way "
+      "from almost everywhere (the arrows). When the world changes, Dyna-Q trusts its model: on "
+      "the blocking maze it keeps bumping into the new wall before its model learns otherwise, "
+      "and on the shortcut maze it never finds the shortcut. Dyna-Q+ plans with a bonus for "
+      "pairs not tried for long (kappa sqrt(tau)), which sends it to check on them; here that "
+      "systematic exploration even finds the first goal sooner, and after the change it finds "
+      "the new way round and the shortcut. "
+      "Prioritized sweeping backs up only pairs whose values would change, working backwards "
+      "from the goal, so it needs far fewer backups than Dyna-Q's random replay, which keeps "
+      "backing up pairs that are already right.");
+  return 0;
+}
+
+const rl::cli::Registrar registrar{
+    {.name = "lesson-dyna",
+     .summary = "planning with a model: Dyna-Q, Dyna-Q+ on changing mazes, prioritized sweeping",
+     .figure = "S&B Ex. 8.1-8.4, Fig 8.2-8.5",
+     .run = run_lesson_dyna,
+     .order = 45}};
+
+}  // namespace

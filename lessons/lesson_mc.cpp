@@ -1,0 +1,1008 @@
+// lesson-mc: Monte Carlo methods on blackjack (Sutton & Barto chapter 5).
+//
+// Sections: first-visit MC prediction of the stick-on-20 policy after 10,000 and 500,000 games,
+// beside the exact v_π (Figure 5.1); the policy found by Monte Carlo ES beside π* and v* from value
+// iteration (Figure 5.2); MC ES, on-policy ε-soft and off-policy MC control compared by the exact
+// value of what each learned; ordinary against weighted importance sampling on the state of
+// Example 5.4 (Figure 5.3). With --map FILE: on-policy MC control and MC ES on a gridworld map.
+//
+// Every exact number comes from the blackjack model (mdp/blackjack.hpp) by dynamic programming.
+// The runs of Figure 5.3 are spread over --threads threads; run r draws from its own stream
+// derive_seed(derive_seed(seed, 53), r) and the runs are summed in run order, so the numbers do not
+// depend on the thread count.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fmt/core.h>
+#include <CLI/CLI.hpp>
+
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/mdp_view.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/grid.hpp"
+#include "lessons/text/style.hpp"
+#include "lessons/text/table.hpp"
+#include "mdp/blackjack.hpp"
+#include "mdp/errors.hpp"
+#include "mdp/gridworld_map.hpp"
+#include "mdp/mdp_environment.hpp"
+#include "mdp/policy.hpp"
+#include "mdp/rng.hpp"
+#include "tabular/episode_loop.hpp"
+#include "tabular/mc_exploring_starts.hpp"
+#include "tabular/mc_prediction.hpp"
+#include "tabular/off_policy_mc.hpp"
+#include "tabular/on_policy_mc_control.hpp"
+#include "tabular/policy_evaluation.hpp"
+#include "tabular/update_trace.hpp"
+#include "tabular/value_iteration.hpp"
+
+namespace {
+
+using rl::Action;
+using rl::Rng;
+using rl::State;
+using rl::mdp::FiniteMdp;
+using rl::mdp::TabularPolicy;
+using rl::mdp::Values;
+namespace bj = rl::mdp::blackjack;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kBookValue = -0.27726;  // Example 5.4: the book's value of the state
+constexpr double kPythonSeconds = 5.4;   // the public Python reproduction: 500,000 games here
+constexpr int kTraced = 3;               // --trace: every update of the first episodes of a method
+
+struct Settings {
+  int episodes = 500'000;    // the long runs: Fig 5.1 (second surface), MC ES, the controls
+  int runs = 100;            // Fig 5.3
+  int is_episodes = 10'000;  // Fig 5.3: episodes per run
+  double alpha = kNaN;       // ignored: every estimate here is a sample average
+  double epsilon = 0.1;      // on-policy ε-soft policy; off-policy behaviour policy
+  double gamma = kNaN;       // NaN: the problem's own (1 for blackjack)
+  std::string map_file;      // --map: MC control on a gridworld instead
+  int threads = 2;
+};
+
+// Random streams, one per section.
+enum Stream : std::uint64_t {
+  kFig51 = 51,
+  kFig52 = 52,
+  kFig53 = 53,
+  kOnPolicy = 54,
+  kOffPolicy = 57,
+  kMap = 60
+};
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+
+// Prints text as the style allows (Greek letters and arrows spelled out with --ascii).
+struct Say {
+  rl::cli::Output& out;
+  std::string operator()(const std::string& s) const {
+    return rl::text::styled_text(s, out.style());
+  }
+  void line(const std::string& s = "") const { out.line((*this)(s)); }
+  void formula(const std::string& s) const { out.formula((*this)(s)); }
+  // Several formula lines kept together (one blank line after the last).
+  void formulas(const std::vector<std::string>& lines) const {
+    std::string text;
+    for (const std::string& l : lines) text += (text.empty() ? "" : "\n    ") + (*this)(l);
+    out.formula(text);
+  }
+  void heading(const std::string& t, const std::string& sub = "") const {
+    out.heading((*this)(t), (*this)(sub));
+  }
+  void notice(const std::string& s) const {
+    out.line();
+    out.notice((*this)(s));
+  }
+};
+
+std::string with_commas(long long n) {
+  const std::string digits = std::to_string(n);
+  std::string text;
+  const int first = static_cast<int>(digits.size()) % 3;
+  for (int i = 0; i < static_cast<int>(digits.size()); ++i) {
+    if (i > 0 && (i - first) % 3 == 0) text += ',';
+    text += digits[static_cast<std::size_t>(i)];
+  }
+  return text;
+}
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// "0.081 s, 6.2 M games/s"
+std::string speed(long long games, double seconds) {
+  const double per_second = static_cast<double>(games) / std::max(seconds, 1e-9);
+  return fmt::format("{:.3f} s, {:.1f} M games/s", seconds, per_second / 1e6);
+}
+
+std::string card(int c) {
+  return c == 1 ? "A" : std::to_string(c);
+}
+
+// Short state names for traces: "soft 13 v 2" (a usable ace), "hard 20 v A", "win".
+std::string hand_name(State s) {
+  if (s < 0 || s >= bj::kDecisionStates) return bj::state_name(s);
+  const bj::Hand h = bj::decode(s);
+  return fmt::format("{} {} v {}", h.usable_ace ? "soft" : "hard", h.player_sum,
+                     card(h.dealer_showing));
+}
+
+rl::tabular::TraceLabels trace_labels(const rl::cli::Output& out) {
+  return {.state = hand_name,
+          .action = [](Action a) { return std::string(a == bj::kStick ? "stick" : "hit"); },
+          .unicode = out.style().unicode,
+          .precision = 3};
+}
+
+// One panel of the book's figures: player sum 21 (top) .. 12 as rows, the dealer's card A..10
+// as columns, a short text per cell (4 columns each).
+std::string hand_grid(const std::string& title, bool usable,
+                      const std::function<std::string(State)>& cell) {
+  std::string text = title + "\n sum";
+  for (int d = 1; d <= 10; ++d) text += fmt::format("{:>4}", card(d));
+  text += "\n";
+  for (int sum = 21; sum >= 12; --sum) {
+    text += fmt::format("{:>4}", sum);
+    for (int d = 1; d <= 10; ++d) text += fmt::format("{:>4}", cell(bj::encode(sum, d, usable)));
+    text += "\n";
+  }
+  text += "     dealer showing";
+  return text;
+}
+
+// Values in hundredths, so that two panels fit in 100 columns: −27 is −0.27. ±1.00 (only a
+// noisy estimate gets there) is shown as ±99 to keep a space between the columns.
+std::string value_grid(const std::string& title, bool usable, const Values& v) {
+  return hand_grid(title, usable, [&](State s) {
+    return std::to_string(std::clamp(std::lround(v(s) * 100.0), -99L, 99L));
+  });
+}
+
+constexpr const char* kHundredths =
+    "  Values in hundredths: −27 means −0.27 (±99: ±0.99 or beyond). Rows: the player's sum;";
+
+std::string panel_name(bool usable) {
+  return usable ? "usable ace" : "no usable ace";
+}
+
+// Several rendered blocks, side by side while they fit in 100 columns, then on the next row.
+void print_blocks(rl::cli::Output& out, const std::vector<std::string>& blocks) {
+  std::vector<std::string> row;
+  int width = 0;
+  for (const std::string& block : blocks) {
+    int block_width = 0;
+    for (const std::string& line : rl::text::split_lines(block)) {
+      block_width = std::max(block_width, rl::text::display_width(line));
+    }
+    if (!row.empty() && width + 4 + block_width > 100) {
+      out.print(rl::text::side_by_side(row, 4));
+      out.line();
+      out.line();
+      row.clear();
+      width = 0;
+    }
+    width += (row.empty() ? 0 : 4) + block_width;
+    row.push_back(block);
+  }
+  if (!row.empty()) {
+    out.print(rl::text::side_by_side(row, 4));
+    out.line();
+  }
+  out.line();
+}
+
+// The error of V against the exact values over the 200 decision states: RMS and largest.
+struct Error {
+  double rms = 0.0;
+  double max = 0.0;
+};
+Error error_over_hands(const Values& v, const Values& exact) {
+  Error e;
+  for (State s = 0; s < bj::kDecisionStates; ++s) {
+    const double d = std::abs(v(s) - exact(s));
+    e.rms += d * d;
+    e.max = std::max(e.max, d);
+  }
+  e.rms = std::sqrt(e.rms / bj::kDecisionStates);
+  return e;
+}
+
+// The CSV of a figure's panels: one row per decision state.
+std::string hands_csv(const std::vector<std::string>& names, const std::vector<const Values*>& v) {
+  std::string text = "player_sum,dealer_showing,usable_ace";
+  for (const std::string& name : names) text += "," + name;
+  text += "\n";
+  for (State s = 0; s < bj::kDecisionStates; ++s) {
+    const bj::Hand h = bj::decode(s);
+    text += fmt::format("{},{},{}", h.player_sum, h.dealer_showing, h.usable_ace ? 1 : 0);
+    for (const Values* values : v) text += fmt::format(",{:.6f}", (*values)(s));
+    text += "\n";
+  }
+  return text;
+}
+
+// π(s) = stick only on 20 or 21 (the policy of Figure 5.1 and the target of Example 5.4).
+std::vector<Action> stick_on_20() {
+  std::vector<Action> actions(bj::kNumStates, bj::kStick);
+  for (State s = 0; s < bj::kDecisionStates; ++s) {
+    actions[static_cast<std::size_t>(s)] = bj::decode(s).player_sum >= 20 ? bj::kStick : bj::kHit;
+  }
+  return actions;
+}
+
+// J(π) = Σ_s d0(s) v_π(s): the expected return of one game dealt as in the casino.
+double expected_return(const FiniteMdp& model, const TabularPolicy& pi, double gamma) {
+  return model.start_distribution().dot(rl::tabular::evaluate_policy_exact(model, pi, gamma));
+}
+
+// Everything the blackjack sections share.
+struct Blackjack {
+  FiniteMdp model = rl::mdp::blackjack_model();
+  double gamma = 1.0;
+  TabularPolicy stick20 = TabularPolicy::deterministic(model, stick_on_20());
+  Values v_stick20;                           // exact v_π of stick20
+  rl::tabular::ValueIterationResult optimal;  // v*, q*, π*
+  double j_star = 0.0;                        // J(π*)
+};
+
+Blackjack make_blackjack(double gamma) {
+  Blackjack b;
+  b.gamma = gamma;
+  b.v_stick20 = rl::tabular::evaluate_policy_exact(b.model, b.stick20, gamma);
+  b.optimal = rl::tabular::value_iteration(b.model, {.gamma = gamma, .theta = 1e-12});
+  b.j_star = b.model.start_distribution().dot(b.optimal.values);
+  return b;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 5.1: first-visit MC prediction of the stick-on-20 policy
+
+void print_figure_5_1(rl::cli::Output& out, const Blackjack& bjk, const Settings& s) {
+  const Say say{out};
+  const int early_games = std::min(10'000, s.episodes);
+  say.heading("Figure 5.1: first-visit MC prediction of the policy that sticks only on 20 or 21");
+  say.line(
+      fmt::format("  {} games dealt by the Blackjack environment; V(s) is the mean of the "
+                  "returns that",
+                  with_commas(s.episodes)));
+  say.line("  follow the first visit of s in a game.");
+  say.line();
+  say.formula(
+      "V(S_t) ← V(S_t) + (1/N(S_t)) [ G_t − V(S_t) ]      (the mean of the returns, Sec. 5.1)");
+
+  rl::mdp::Blackjack env;
+  rl::tabular::McPrediction mc(bjk.stick20, {.visits = rl::tabular::Visits::First,
+                                             .alpha = rl::tabular::StepSize::inverse_count(),
+                                             .gamma = bjk.gamma});
+  Rng rng = rl::make_rng(out.seed(), kFig51);
+  const rl::tabular::TraceLabels labels = trace_labels(out);
+  if (out.trace()) say.line(fmt::format("  --trace: the updates of the first {} games", kTraced));
+  Values early;
+  const Clock::time_point start = Clock::now();
+  for (int e = 0; e < s.episodes; ++e) {
+    rl::tabular::run_episode(env, mc, rng);
+    if (out.trace() && e < kTraced) {
+      for (const rl::tabular::Update& u : mc.last_updates()) {
+        say.line(fmt::format("  game {}: {}", e + 1, rl::tabular::format_update(u, labels)));
+      }
+    }
+    if (e + 1 == early_games) early = mc.v();
+  }
+  const double seconds = seconds_since(start);
+  if (out.trace()) say.line();
+
+  say.line(kHundredths);
+  say.line("  columns: the dealer's card. Left: the MC estimate; right: the exact v_π (a linear");
+  say.line("  solve on blackjack_model()).");
+  say.line();
+  for (const int games : {early_games, s.episodes}) {
+    const Values& v = games == early_games ? early : mc.v();
+    for (const bool usable : {true, false}) {
+      print_blocks(
+          out, {value_grid(fmt::format("{}: MC after {}", panel_name(usable), with_commas(games)),
+                           usable, v),
+                value_grid(say(fmt::format("{}: exact v_π", panel_name(usable))), usable,
+                           bjk.v_stick20)});
+    }
+    const Error err = error_over_hands(v, bjk.v_stick20);
+    say.line(fmt::format("  after {} games: RMS error {:.3f}, largest {:.3f} (over the 200 states)",
+                         with_commas(games), err.rms, err.max));
+    say.line();
+    if (early_games == s.episodes) break;
+    out.pause(fmt::format("after {} games", with_commas(games)));
+  }
+  say.line(fmt::format("  {} games in {} (one thread).", with_commas(s.episodes),
+                       speed(s.episodes, seconds)));
+  say.line(fmt::format(
+      "  The public Python reproduction takes {:.1f} s for 500,000 games: {:.0f} "
+      "times slower.",
+      kPythonSeconds, kPythonSeconds / 500'000.0 / (std::max(seconds, 1e-9) / s.episodes)));
+  out.csv("Figure 5.1 state values of the stick-on-20 policy",
+          hands_csv({"mc_early", "mc_late", "exact"}, {&early, &mc.v(), &bjk.v_stick20}));
+  say.notice(
+      "after 10,000 games the estimates are noisy, most of all with a usable ace, which is dealt "
+      "in about one game in twelve; after 500,000 they lie within a few hundredths of the exact "
+      "values. The value jumps at 20 and 21, where the policy sticks: below, it hits and often "
+      "busts. A usable ace is worth more: it counts 1 again instead of busting.");
+  out.pause("Figure 5.1");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 5.2: Monte Carlo ES
+
+struct EsResult {
+  std::vector<Action> policy;  // π(s) learned (terminal entries: stick)
+  Values v;                    // max_a Q(s,a)
+  double seconds = 0.0;
+};
+
+EsResult run_exploring_starts(rl::cli::Output& out, const Blackjack& bjk, const Settings& s) {
+  const Say say{out};
+  // The exploring start: every game starts at a uniformly random (state, action). The Blackjack
+  // environment cannot deal a chosen hand, so the games are played on the exact model.
+  const FiniteMdp starts = rl::tabular::exploring_starts_model(bjk.model);
+  rl::mdp::MdpEnvironment env(starts);
+  rl::tabular::MonteCarloES agent(env, {.gamma = bjk.gamma});
+  const std::vector<Action> initial = stick_on_20();
+  for (State x = 0; x < bj::kDecisionStates; ++x) {
+    agent.set_policy(x, initial[static_cast<std::size_t>(x)]);
+  }
+  Rng rng = rl::make_rng(out.seed(), kFig52);
+  const rl::tabular::TraceLabels labels = trace_labels(out);
+  if (out.trace()) say.line(fmt::format("  --trace: the updates of the first {} games", kTraced));
+  const Clock::time_point start = Clock::now();
+  for (int e = 0; e < s.episodes; ++e) {
+    rl::tabular::run_episode(env, agent, rng);
+    if (out.trace() && e < kTraced) {
+      for (const rl::tabular::Update& u : agent.last_updates()) {
+        say.line(fmt::format("  game {}: {}  π(s) = {}", e + 1,
+                             rl::tabular::format_update(u, labels),
+                             agent.policy(u.state) == bj::kStick ? "stick" : "hit"));
+      }
+    }
+  }
+  EsResult r;
+  r.seconds = seconds_since(start);
+  if (out.trace()) say.line();
+  r.policy.assign(bj::kNumStates, bj::kStick);
+  r.v = Values::Zero(bj::kNumStates);
+  for (State x = 0; x < bj::kDecisionStates; ++x) {
+    r.policy[static_cast<std::size_t>(x)] = agent.policy(x);
+    r.v(x) = agent.q().row(x).maxCoeff();
+  }
+  return r;
+}
+
+void print_figure_5_2(rl::cli::Output& out, const Blackjack& bjk, const Settings& s,
+                      const EsResult& es) {
+  const Say say{out};
+  const auto& optimal = bjk.optimal.optimal_actions;
+  auto letter = [](Action a) { return std::string(a == bj::kStick ? "S" : "H"); };
+  int agree = 0;
+  double worst_gap = 0.0;
+  for (State x = 0; x < bj::kDecisionStates; ++x) {
+    if (optimal.contains(x, es.policy[static_cast<std::size_t>(x)])) {
+      ++agree;
+    } else {
+      worst_gap =
+          std::max(worst_gap, std::abs(bjk.optimal.q(x, bj::kStick) - bjk.optimal.q(x, bj::kHit)));
+    }
+  }
+  say.line("  S: stick, H: hit; * marks a state where MC ES differs from π*.");
+  say.line(kHundredths);
+  say.line("  columns: the dealer's card.");
+  say.line();
+  for (const bool usable : {true, false}) {
+    const std::string name = panel_name(usable);
+    print_blocks(out,
+                 {hand_grid(say(fmt::format("{}: π from MC ES", name)), usable,
+                            [&](State x) {
+                              const Action a = es.policy[static_cast<std::size_t>(x)];
+                              return letter(a) + (optimal.contains(x, a) ? " " : "*");
+                            }),
+                  hand_grid(say(fmt::format("{}: π* (value iteration)", name)), usable,
+                            [&](State x) { return letter(optimal[x].front()) + " "; }),
+                  value_grid(say(fmt::format("{}: max_a Q, MC ES", name)), usable, es.v),
+                  value_grid(say(fmt::format("{}: exact v*", name)), usable, bjk.optimal.values)});
+  }
+  const Error err = error_over_hands(es.v, bjk.optimal.values);
+  say.line(fmt::format("  MC ES chose the optimal action in {} of the 200 states.", agree));
+  if (agree < 200) {
+    say.line(
+        fmt::format("  Where it did not, the exact values of stick and hit differ by at most "
+                    "{:.3f}.",
+                    worst_gap));
+  }
+  say.line(
+      fmt::format("  max_a Q against v*: RMS error {:.3f}, largest {:.3f}.", err.rms, err.max));
+  say.line(fmt::format("  {} games in {} (one thread).", with_commas(s.episodes),
+                       speed(s.episodes, es.seconds)));
+  out.csv("Figure 5.2 optimal policy and values",
+          hands_csv({"max_q_mc_es", "v_star"}, {&es.v, &bjk.optimal.values}));
+  say.notice(
+      "MC ES finds the policy of Figure 5.2 (Thorp's basic strategy for these rules) from "
+      "nothing but games: without a usable ace, stick on 17 or more, and on 13 to 16 against a "
+      "dealer's 2 to 6, who then often busts; with a usable ace hit more boldly, up to 18 against "
+      "a 9, 10 or ace, since the ace can fall back to 1. The few differences are near-ties, "
+      "where 500,000 games cannot tell the two actions apart.");
+  out.pause("Figure 5.2");
+}
+
+// ---------------------------------------------------------------------------------------------
+// MC ES, on-policy and off-policy control compared
+
+void print_control_comparison(rl::cli::Output& out, const Blackjack& bjk, const Settings& s,
+                              const EsResult& es) {
+  const Say say{out};
+  say.heading("Three Monte Carlo control methods on blackjack");
+  say.line(
+      fmt::format("  {} games each. Every learned policy is judged exactly, by its expected "
+                  "return",
+                  with_commas(s.episodes)));
+  say.line("  J(π) = Σ_s d0(s) v_π(s) from policy evaluation on blackjack_model().");
+  say.line();
+  say.formulas(
+      {"ES:          Q(S_t,A_t) ← mean of Returns(S_t,A_t);  π(S_t) ← argmax_a Q   (Sec. 5.3)",
+       "on-policy:   the same means; π ε-greedy w.r.t. Q, no exploring starts  (Sec. 5.4)",
+       "off-policy:  C ← C + W;  Q ← Q + (W/C)[G − Q];  π(S_t) ← argmax_a Q  (Sec. 5.7)",
+       "             stop if A_t ≠ π(S_t), else W ← W / b(A_t|S_t)"});
+
+  const rl::tabular::TraceLabels labels = trace_labels(out);
+  // On-policy, on the Blackjack environment (the cards as dealt).
+  rl::mdp::Blackjack env;
+  rl::tabular::OnPolicyMcControl on(env, {.gamma = bjk.gamma, .epsilon = s.epsilon});
+  Rng rng_on = rl::make_rng(out.seed(), kOnPolicy);
+  if (out.trace()) say.line(fmt::format("  --trace: on-policy, the first {} games", kTraced));
+  Clock::time_point start = Clock::now();
+  for (int e = 0; e < s.episodes; ++e) {
+    rl::tabular::run_episode(env, on, rng_on);
+    if (out.trace() && e < kTraced) {
+      for (const rl::tabular::Update& u : on.last_updates()) {
+        say.line(fmt::format("  game {}: {}", e + 1, rl::tabular::format_update(u, labels)));
+      }
+    }
+  }
+  const double on_seconds = seconds_since(start);
+
+  // Off-policy, b ε-greedy w.r.t. π.
+  rl::tabular::OffPolicyMcControl off(env, {.gamma = bjk.gamma, .epsilon = s.epsilon});
+  Rng rng_off = rl::make_rng(out.seed(), kOffPolicy);
+  if (out.trace()) say.line(fmt::format("  --trace: off-policy, the first {} games", kTraced));
+  start = Clock::now();
+  for (int e = 0; e < s.episodes; ++e) {
+    rl::tabular::run_episode(env, off, rng_off);
+    if (out.trace() && e < kTraced) {
+      for (const rl::tabular::ImportanceSampledUpdate& r : off.last_updates()) {
+        say.line(fmt::format("  game {}: {}  W = {:.3f}, C = {:.3f}", e + 1,
+                             rl::tabular::format_update(r.update, labels), r.ratio, r.weight_sum));
+      }
+    }
+  }
+  const double off_seconds = seconds_since(start);
+  if (out.trace()) say.line();
+
+  const FiniteMdp& m = bjk.model;
+  std::vector<Action> off_policy(bj::kNumStates, bj::kStick);
+  TabularPolicy behaviour(m.num_states(), m.num_actions());
+  for (State x = 0; x < bj::kDecisionStates; ++x) {
+    off_policy[static_cast<std::size_t>(x)] = off.policy(x);
+    for (const Action a : m.legal_actions(x)) behaviour.set(x, a, off.behaviour_probability(x, a));
+  }
+  const TabularPolicy on_greedy = on.greedy_policy();
+  auto agreement = [&](const std::function<bool(State, Action)>& chooses) {
+    int n = 0;
+    for (State x = 0; x < bj::kDecisionStates; ++x) {
+      for (const Action a : bjk.optimal.optimal_actions[x]) n += chooses(x, a) ? 1 : 0;
+    }
+    return static_cast<double>(n);
+  };
+  const double es_agree =
+      agreement([&](State x, Action a) { return es.policy[static_cast<std::size_t>(x)] == a; });
+  const double on_agree = agreement([&](State x, Action a) { return on_greedy.prob(x, a) > 0.5; });
+  const double off_agree =
+      agreement([&](State x, Action a) { return off_policy[static_cast<std::size_t>(x)] == a; });
+
+  rl::text::Table table;
+  table.title = say("Monte Carlo control on blackjack: what was learned, judged exactly");
+  table.row_label_header = "method";
+  table.columns = {"states = π*", "J(greedy π)", "J(policy played)", "seconds", "M games/s"};
+  table.precision = {0, 4, 4, 3, 1};
+  for (std::string& c : table.columns) c = say(c);
+  const double games = static_cast<double>(s.episodes);
+  const std::string none = "-";
+  table.add_row(
+      "MC ES (exploring starts)",
+      {es_agree, expected_return(m, TabularPolicy::deterministic(m, es.policy), bjk.gamma), none,
+       es.seconds, games / std::max(es.seconds, 1e-9) / 1e6});
+  table.add_row(say(fmt::format("on-policy, ε = {}", s.epsilon)),
+                {on_agree, expected_return(m, on_greedy, bjk.gamma),
+                 expected_return(m, on.policy(), bjk.gamma), on_seconds,
+                 games / std::max(on_seconds, 1e-9) / 1e6});
+  table.add_row(
+      say(fmt::format("off-policy, b: ε = {}", s.epsilon)),
+      {off_agree, expected_return(m, TabularPolicy::deterministic(m, off_policy), bjk.gamma),
+       expected_return(m, behaviour, bjk.gamma), off_seconds,
+       games / std::max(off_seconds, 1e-9) / 1e6});
+  table.add_row(say("optimal π* (value iteration)"), {200.0, bjk.j_star, bjk.j_star, none, none});
+  out.table(table);
+  say.line(
+      fmt::format("  J(uniformly random play) = {:.4f}. MC ES plays on the exact model (it "
+                  "needs chosen starts),",
+                  expected_return(m, TabularPolicy::uniform(m), bjk.gamma)));
+  say.line("  the other two on the Blackjack environment. Speeds: one thread per method.");
+  say.notice(
+      "all three greedy policies come close to J(π*), yet they get there differently. MC ES "
+      "needs starts the casino never deals (a soft 12 as often as a hard 20). The on-policy "
+      "method plays the games as dealt, but must keep exploring, so the policy it plays "
+      "(ε-soft) loses more than its greedy part. Off-policy control learns the greedy policy "
+      "from ε-greedy games, but only from the end of each game after its last exploratory "
+      "action.");
+  out.pause("the control methods");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 5.3: ordinary and weighted importance sampling (Example 5.4)
+
+struct ErrorCurves {
+  std::vector<double> ordinary;  // mean over runs of (V_n(s0) − v_π(s0))² after episode n
+  std::vector<double> weighted;
+};
+
+ErrorCurves importance_sampling_errors(const Blackjack& bjk, const FiniteMdp& from_start,
+                                       State start, double exact, const Settings& s,
+                                       std::uint64_t seed) {
+  const TabularPolicy behaviour = TabularPolicy::uniform(bjk.model);
+  const std::size_t n = static_cast<std::size_t>(s.is_episodes);
+  std::vector<std::vector<double>> per_run(static_cast<std::size_t>(s.runs),
+                                           std::vector<double>(2 * n, 0.0));
+  auto run = [&](int r) {
+    rl::mdp::MdpEnvironment env(from_start);
+    rl::tabular::OffPolicyMcPrediction ordinary(
+        bjk.stick20, behaviour,
+        {.sampling = rl::tabular::ImportanceSampling::Ordinary, .gamma = bjk.gamma});
+    rl::tabular::OffPolicyMcPrediction weighted(
+        bjk.stick20, behaviour,
+        {.sampling = rl::tabular::ImportanceSampling::Weighted, .gamma = bjk.gamma});
+    Rng rng = rl::make_rng(seed, static_cast<std::uint64_t>(r));
+    std::vector<double>& errors = per_run[static_cast<std::size_t>(r)];
+    for (std::size_t e = 0; e < n; ++e) {
+      // Both estimators learn from the same games (the loop of tabular/episode_loop.hpp by hand).
+      State x = env.reset(rng);
+      for (;;) {
+        const Action a = ordinary.act(x, rng);
+        const rl::mdp::StepResult step = env.step(a, rng);
+        const rl::mdp::Transition t{x, a, step.reward, step.next, step.terminated, step.truncated};
+        ordinary.update(t);
+        weighted.update(t);
+        if (step.terminated || step.truncated) break;
+        x = step.next;
+      }
+      const double eo = ordinary.v()(start) - exact;
+      const double ew = weighted.v()(start) - exact;
+      errors[e] = eo * eo;
+      errors[n + e] = ew * ew;
+    }
+  };
+  const int workers = std::max(1, std::min(s.threads, s.runs));
+  auto work = [&](int part) {
+    for (int r = part; r < s.runs; r += workers) run(r);
+  };
+  std::vector<std::thread> pool;
+  for (int part = 1; part < workers; ++part) pool.emplace_back(work, part);
+  work(0);
+  for (std::thread& t : pool) t.join();
+
+  ErrorCurves curves{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  for (const std::vector<double>& errors : per_run) {  // in run order: any thread count
+    for (std::size_t e = 0; e < n; ++e) {
+      curves.ordinary[e] += errors[e] / s.runs;
+      curves.weighted[e] += errors[n + e] / s.runs;
+    }
+  }
+  return curves;
+}
+
+// The traced games of run 0 (the same stream as run 0 of the experiment).
+void trace_importance_sampling(rl::cli::Output& out, const Blackjack& bjk,
+                               const FiniteMdp& from_start, std::uint64_t seed) {
+  const Say say{out};
+  const TabularPolicy behaviour = TabularPolicy::uniform(bjk.model);
+  rl::mdp::MdpEnvironment env(from_start);
+  rl::tabular::OffPolicyMcPrediction ordinary(
+      bjk.stick20, behaviour,
+      {.sampling = rl::tabular::ImportanceSampling::Ordinary, .gamma = bjk.gamma});
+  rl::tabular::OffPolicyMcPrediction weighted(
+      bjk.stick20, behaviour,
+      {.sampling = rl::tabular::ImportanceSampling::Weighted, .gamma = bjk.gamma});
+  Rng rng = rl::make_rng(seed, 0);
+  say.line(
+      fmt::format("  --trace: run 1, the first {} games (V(s) of every state visited)", kTraced));
+  for (int e = 0; e < kTraced; ++e) {
+    State x = env.reset(rng);
+    std::string moves;
+    for (;;) {
+      const Action a = ordinary.act(x, rng);
+      moves += fmt::format("{}{} → {}", moves.empty() ? "" : ", ", hand_name(x),
+                           a == bj::kStick ? "stick" : "hit");
+      const rl::mdp::StepResult step = env.step(a, rng);
+      const rl::mdp::Transition t{x, a, step.reward, step.next, step.terminated, step.truncated};
+      ordinary.update(t);
+      weighted.update(t);
+      if (step.terminated) {
+        moves += fmt::format(": {} ({:+g})", hand_name(step.next), step.reward);
+        break;
+      }
+      x = step.next;
+    }
+    say.line(fmt::format("  game {}: {}", e + 1, moves));
+    const auto show = [&](const char* name, const rl::tabular::OffPolicyMcPrediction& mc) {
+      for (const rl::tabular::ImportanceSampledUpdate& r : mc.last_updates()) {
+        const rl::tabular::Update& u = r.update;
+        say.line(
+            fmt::format("    {} V({}) {:.3f} → {:.3f}  G = {:g}, ρ = {:g}, target {:.3f}, "
+                        "step {:.3f}",
+                        name, hand_name(u.state), u.old_value, u.new_value, r.g, r.ratio,
+                        u.target + 0.0, u.alpha));
+      }
+    };
+    show("ordinary", ordinary);
+    show("weighted", weighted);
+  }
+  say.line();
+}
+
+void print_figure_5_3(rl::cli::Output& out, const Blackjack& bjk, const Settings& s) {
+  const Say say{out};
+  const State start = bj::encode(13, 2, true);
+  const FiniteMdp from_start = rl::tabular::with_start_state(bjk.model, start);
+  const double exact = bjk.v_stick20(start);
+  say.heading("Figure 5.3: ordinary against weighted importance sampling (Example 5.4)");
+  say.line(
+      "  Every game starts at sum 13 with a usable ace, dealer showing 2. Behaviour b: hit or");
+  say.line(
+      "  stick with 1/2 each; target π: stick only on 20 or 21. Both estimators learn v_π(start)");
+  say.line("  from the same games of b.");
+  say.line();
+  say.formulas({"ρ_{t:T−1} = Π_{k=t..T−1} π(A_k|S_k) / b(A_k|S_k)                        (5.3)",
+                "ordinary:  V(s) = Σ_t ρ_{t:T−1} G_t / |T(s)|                                (5.5)",
+                "weighted:  V(s) = Σ_t ρ_{t:T−1} G_t / Σ_t ρ_{t:T−1}                        (5.6)",
+                "weighted, incrementally:  C ← C + W;  V ← V + (W / C) [ G − V ]     (5.7, 5.8)"});
+  say.line(
+      fmt::format("  Exact v_π(start) = {:.5f} (a linear solve on blackjack_model()).", exact));
+  say.line(
+      fmt::format("  The book, for γ = 1: {:.5f}, the mean of 100 million games (standard "
+                  "error ~0.0001).",
+                  kBookValue));
+  say.line();
+  const std::uint64_t seed = rl::derive_seed(out.seed(), kFig53);
+  if (out.trace()) trace_importance_sampling(out, bjk, from_start, seed);
+
+  const Clock::time_point begin = Clock::now();
+  const ErrorCurves c = importance_sampling_errors(bjk, from_start, start, exact, s, seed);
+  const double seconds = seconds_since(begin);
+
+  // Log-spaced points for the chart (about 40 per decade).
+  rl::text::Series ordinary{.name = "ordinary IS", .y = {}, .x = {}};
+  rl::text::Series weighted{.name = "weighted IS", .y = {}, .x = {}};
+  int last = 0;
+  for (int k = 0;; ++k) {
+    const int e = static_cast<int>(std::lround(std::pow(10.0, k / 40.0)));
+    if (e > s.is_episodes) break;
+    if (e == last) continue;
+    last = e;
+    ordinary.x.push_back(e);
+    ordinary.y.push_back(c.ordinary[static_cast<std::size_t>(e - 1)]);
+    weighted.x.push_back(e);
+    weighted.y.push_back(c.weighted[static_cast<std::size_t>(e - 1)]);
+  }
+  out.chart(
+      {ordinary, weighted},
+      {.title = say(fmt::format("Mean squared error of V(start), average over {} runs", s.runs)),
+       .x_label = "episodes (log scale)",
+       .y_label = "MSE",
+       .log_x = true,
+       .y_min = 0.0,
+       .y_max = 2.0});
+
+  rl::text::Table table;
+  table.title = "Mean squared error after n episodes";
+  table.row_label_header = "n";
+  table.columns = {"ordinary IS", "weighted IS"};
+  table.precision = {4, 4};
+  for (int e = 1; e <= s.is_episodes; e *= 10) {
+    table.add_row(with_commas(e), {c.ordinary[static_cast<std::size_t>(e - 1)],
+                                   c.weighted[static_cast<std::size_t>(e - 1)]});
+    if (e > s.is_episodes / 10 && e != s.is_episodes) {
+      table.add_row(with_commas(s.is_episodes), {c.ordinary.back(), c.weighted.back()});
+    }
+  }
+  out.table(table);
+  const long long games = static_cast<long long>(s.runs) * s.is_episodes;
+  const int threads = std::max(1, std::min(s.threads, s.runs));
+  say.line(fmt::format("  {} runs × {} games in {} ({} thread{}).", s.runs,
+                       with_commas(s.is_episodes), speed(games, seconds), threads,
+                       threads == 1 ? "" : "s"));
+  say.notice(
+      "ordinary IS starts far above the top of the chart: a return is multiplied by ρ = 2^k "
+      "when b happened to play like π for its k actions, and by 0 otherwise, so single "
+      "estimates are 0 or several times too large. Weighted IS divides by the sum of the "
+      "ratios: its first estimate is a plain return from a game that followed π. Both errors "
+      "then fall like 1/n (a straight line on the log scale), weighted IS far lower early on.");
+  out.pause("Figure 5.3");
+}
+
+// ---------------------------------------------------------------------------------------------
+// --map: MC control on a gridworld
+
+struct MapProblem {
+  FiniteMdp mdp;
+  std::vector<std::string> warnings;
+  int time_limit = 0;
+  double gamma = 1.0;
+};
+
+MapProblem load_map(const Settings& s) {
+  const rl::mdp::GridworldMap map = rl::mdp::load_gridworld_map(s.map_file);
+  std::vector<std::string> warnings = rl::mdp::validate_gridworld(map);
+  FiniteMdp mdp = rl::mdp::build_gridworld(map);
+  if (mdp.terminal_states().empty()) {
+    throw rl::InvalidOption(fmt::format(
+        "--map {}: the map has no terminal state, but Monte Carlo methods learn from complete "
+        "episodes; allowed: a map with a goal or another terminal cell",
+        s.map_file));
+  }
+  const int limit = map.time_limit > 0 ? map.time_limit : std::max(100, 10 * mdp.num_states());
+  const double gamma = std::isnan(s.gamma) ? mdp.gamma() : s.gamma;
+  return MapProblem{std::move(mdp), std::move(warnings), limit, gamma};
+}
+
+int block_width(const std::string& block) {
+  int width = 0;
+  for (const std::string& line : rl::text::split_lines(block)) {
+    width = std::max(width, rl::text::display_width(line));
+  }
+  return width;
+}
+
+// The values of a grid as plain right-aligned rows ("." where no value: walls, terminals).
+std::string plain_values(const rl::text::GridShape& shape, const std::vector<double>& cells,
+                         int precision) {
+  std::vector<std::string> texts;
+  std::size_t width = 1;
+  for (const double v : cells) {
+    texts.push_back(std::isfinite(v) ? fmt::format("{:.{}f}", v + 0.0, precision) : ".");
+    width = std::max(width, texts.back().size());
+  }
+  std::string text;
+  for (int row = 0; row < shape.rows; ++row) {
+    if (row > 0) text += "\n";
+    for (int col = 0; col < shape.cols; ++col) {
+      text +=
+          fmt::format(" {:>{}}", texts[static_cast<std::size_t>(row * shape.cols + col)], width);
+    }
+  }
+  return text;
+}
+
+Values max_q(const FiniteMdp& mdp, const rl::mdp::ActionValues& q) {
+  Values v = Values::Zero(mdp.num_states());
+  for (State x = 0; x < mdp.num_states(); ++x) {
+    const auto legal = mdp.legal_actions(x);
+    if (legal.empty()) continue;
+    v(x) = q(x, legal.front());
+    for (const Action a : legal) v(x) = std::max(v(x), q(x, a));
+  }
+  return v;
+}
+
+void print_map(rl::cli::Output& out, const MapProblem& p, const Settings& s) {
+  const Say say{out};
+  const FiniteMdp& mdp = p.mdp;
+  say.heading("Monte Carlo control on a gridworld map (Sutton & Barto Sec. 5.3, 5.4)");
+  say.line("  " + mdp.name());
+  say.line(
+      fmt::format("  Q(s,a) is the mean of the returns after the visits of (s,a); {} episodes "
+                  "each, γ = {},",
+                  with_commas(s.episodes), p.gamma));
+  say.line(fmt::format("  at most {} steps each (a truncated episode is averaged as it is).",
+                       p.time_limit));
+  say.line();
+  for (const std::string& w : p.warnings) say.line("  warning: " + w);
+  say.formula(
+      "Q(S_t,A_t) ← mean of Returns(S_t,A_t);  π(S_t) ← argmax_a Q(S_t,a)  (Sec. 5.3, 5.4)");
+
+  rl::mdp::MdpEnvironment env(mdp, {.time_limit = p.time_limit});
+  rl::tabular::OnPolicyMcControl on(env, {.gamma = p.gamma, .epsilon = s.epsilon});
+  Rng rng = rl::make_rng(out.seed(), kMap);
+  const Clock::time_point start = Clock::now();
+  int truncated = 0;
+  for (int e = 0; e < s.episodes; ++e)
+    truncated += rl::tabular::run_episode(env, on, rng).truncated;
+  const double on_seconds = seconds_since(start);
+
+  const FiniteMdp starts = rl::tabular::exploring_starts_model(mdp);
+  rl::mdp::MdpEnvironment es_env(starts, {.time_limit = p.time_limit});
+  rl::tabular::MonteCarloES es(es_env, {.gamma = p.gamma});
+  Rng es_rng = rl::make_rng(out.seed(), kMap + 1);
+  int es_truncated = 0;
+  for (int e = 0; e < s.episodes; ++e) {
+    es_truncated += rl::tabular::run_episode(es_env, es, es_rng).truncated;
+  }
+  rl::mdp::ActionValues es_q =
+      rl::mdp::ActionValues::Constant(mdp.num_states(), mdp.num_actions(), -1e300);
+  for (State x = 0; x < mdp.num_states(); ++x) {  // π(s) of MC ES as the only "greedy" action
+    if (!mdp.legal_actions(x).empty()) es_q(x, es.policy(x)) = es.q()(x, es.policy(x));
+  }
+
+  const rl::tabular::ValueIterationResult exact =
+      rl::tabular::value_iteration(mdp, {.gamma = p.gamma, .theta = 1e-10});
+  auto agree = [&](const std::function<Action(State)>& chosen) {
+    int n = 0;
+    int total = 0;
+    for (State x = 0; x < mdp.num_states(); ++x) {
+      if (mdp.legal_actions(x).empty()) continue;
+      ++total;
+      n += exact.optimal_actions.contains(x, chosen(x)) ? 1 : 0;
+    }
+    return fmt::format("{}/{}", n, total);
+  };
+  const std::string on_agree = agree([&](State x) {
+    Action best = mdp.legal_actions(x).front();
+    for (const Action a : mdp.legal_actions(x)) {
+      if (on.q()(x, a) > on.q()(x, best)) best = a;
+    }
+    return best;
+  });
+  const std::string es_agree = agree([&](State x) { return es.policy(x); });
+
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  const int precision = exact.values.cwiseAbs().maxCoeff() >= 10.0 ? 1 : 2;
+  // Arrows of the greedy actions; none in a state whose actions were never tried (all ties).
+  auto grid = [&](const Values& v, const rl::mdp::ActionValues& q, const std::string& title,
+                  const std::function<bool(State)>& tried) {
+    const std::vector<double> cells = rl::cli::values_on_grid(mdp, v);
+    std::vector<std::uint16_t> arrows = rl::cli::greedy_arrows(mdp, q);
+    for (State x = 0; x < mdp.num_states(); ++x) {
+      const int cell = mdp.grid()->state_cell[static_cast<std::size_t>(x)];
+      if (cell >= 0 && !tried(x)) arrows[static_cast<std::size_t>(cell)] = 0;
+    }
+    std::string both = rl::text::render_value_policy_grid(
+        shape, cells, arrows, {.title = say(title), .precision = precision}, out.style());
+    if (block_width(both) <= 100) return both;
+    // Too wide for a box per value: the arrows in boxes, the values as plain rows below.
+    return rl::text::render_policy_grid(shape, arrows, say(title), out.style()) + "\n" +
+           plain_values(shape, cells, precision);
+  };
+  const auto visited = [&](const auto& agent) {
+    return [&agent, &mdp](State x) {
+      int n = 0;
+      for (const Action a : mdp.legal_actions(x)) n += agent.visits(x, a);
+      return n > 0;
+    };
+  };
+  print_blocks(
+      out,
+      {grid(max_q(mdp, on.q()), on.q(),
+            fmt::format("on-policy, ε = {}: max Q, greedy ({} optimal)", s.epsilon, on_agree),
+            visited(on)),
+       grid(max_q(mdp, es.q()), es_q, fmt::format("MC ES: max Q, π ({} optimal)", es_agree),
+            visited(es)),
+       grid(exact.values, exact.q, "exact v*, π* (value iteration)", [](State) { return true; })});
+  say.line("  No arrow: a state where no action was ever tried (its values are still 0).");
+  say.line(fmt::format("  on-policy: {} episodes truncated, {:.3f} s; MC ES: {} truncated.",
+                       truncated, on_seconds, es_truncated));
+  if (!exact.converged) say.line("  value iteration did not converge: v* above is unreliable.");
+  say.notice(
+      "the on-policy method learns the best ε-soft policy, so near a cliff or a hole its greedy "
+      "path keeps a safety margin; MC ES starts everywhere, so it also learns the states the "
+      "start never leads to. Every estimate is a plain mean of returns, so with a large map "
+      "many episodes are needed before the values settle.");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+int run_lesson_mc(int argc, char** argv) {
+  rl::cli::LessonApp app(
+      "lesson-mc",
+      "Monte Carlo prediction and control on blackjack: MC state values (Fig 5.1), MC ES "
+      "(Fig 5.2), on- and off-policy control, importance sampling (Fig 5.3)");
+  Settings s;
+  app.add_count("--episodes", s.episodes,
+                "Games of the long runs: Fig 5.1, MC ES, the control methods (default 500,000; "
+                "--quick 20,000; with --map 20,000)",
+                1, 100'000'000);
+  app.add_count("--runs", s.runs, "Runs averaged in Fig 5.3 (default 100; --quick 10)", 1, 100'000);
+  app.add_count("--is-episodes", s.is_episodes,
+                "Episodes per run in Fig 5.3 (default 10,000; --quick 1,000)", 1, 10'000'000);
+  app.add_real("--alpha", s.alpha,
+               "Ignored: every estimate here is a sample average (step 1/N, or W/C for weighted "
+               "IS); accepted so that all lessons share the flag",
+               0.0, 1.0);
+  app.add_probability("--epsilon", s.epsilon,
+                      "epsilon of the on-policy epsilon-soft policy and of the off-policy "
+                      "behaviour policy (default 0.1)");
+  app.add_probability("--gamma", s.gamma,
+                      "Discount (default: the problem's own, 1 for blackjack); the exact values "
+                      "use the same gamma");
+  app.add_text("--map", s.map_file,
+               "Run on-policy MC control and MC ES on this gridworld map file instead of "
+               "blackjack (it needs a terminal state; see README)");
+  app.add_count("--threads", s.threads,
+                "Worker threads of Fig 5.3 (the results do not depend "
+                "on it)",
+                1, 256);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  rl::cli::Output& out = app.out();
+  const bool episodes_given = app.app().count("--episodes") > 0;
+  if (out.quick()) {
+    if (!episodes_given) s.episodes = 20'000;
+    if (app.app().count("--runs") == 0) s.runs = 10;
+    if (app.app().count("--is-episodes") == 0) s.is_episodes = 1000;
+  }
+  if (!s.map_file.empty() && !episodes_given) s.episodes = out.quick() ? 2000 : 20'000;
+
+  // Load and check everything before printing anything.
+  std::optional<MapProblem> map;
+  if (!s.map_file.empty()) map = load_map(s);
+  const Say say{out};
+  if (map) {
+    print_map(out, *map, s);
+    if (app.app().count("--alpha") > 0) say.line("  --alpha is ignored: every estimate is a mean.");
+    return 0;
+  }
+  const Blackjack bjk = make_blackjack(std::isnan(s.gamma) ? 1.0 : s.gamma);
+
+  say.heading("Monte Carlo methods on blackjack (Sutton & Barto chapter 5: Fig 5.1, 5.2, 5.3)");
+  say.line(
+      "  Blackjack (Example 5.1): hit or stick against a dealer who sticks on 17; +1 win, 0 "
+      "draw,");
+  say.line(
+      fmt::format("  −1 loss. A state: player sum 12..21, dealer's card A..10, usable ace "
+                  "(200 states), γ = {}.",
+                  bjk.gamma));
+  say.line("  Exact values to compare with: dynamic programming on blackjack_model().");
+  if (app.app().count("--alpha") > 0) {
+    say.line("  --alpha is ignored: every estimate here is a sample average (1/N or W/C).");
+  }
+  print_figure_5_1(out, bjk, s);
+
+  say.heading("Figure 5.2: the optimal policy by Monte Carlo ES (Example 5.3)");
+  say.line(
+      fmt::format("  {} games, each from a uniformly random (state, action), then greedy "
+                  "w.r.t. Q;",
+                  with_commas(s.episodes)));
+  say.line("  the first policy π₀ sticks only on 20 or 21, as in the book.");
+  say.line();
+  say.formulas({"G ← γ G + R_{t+1}  backwards over the game, t = T−1, ..., 0; at a first visit:",
+                "Q(S_t,A_t) ← Q + (G − Q) / N(S_t,A_t);  π(S_t) ← argmax_a Q(S_t,a)   (Sec. 5.3)"});
+  const EsResult es = run_exploring_starts(out, bjk, s);
+  print_figure_5_2(out, bjk, s, es);
+  print_control_comparison(out, bjk, s, es);
+  print_figure_5_3(out, bjk, s);
+  return 0;
+}
+
+const rl::cli::Registrar registrar{
+    {.name = "lesson-mc",
+     .summary = "Monte Carlo on blackjack: MC values, MC ES, on/off-policy control, importance "
+                "sampling",
+     .figure = "S&B Ex. 5.1, 5.3, 5.4, Fig 5.1, 5.2, 5.3",
+     .run = run_lesson_mc,
+     .order = 35}};
+
+}  // namespace

@@ -1,0 +1,832 @@
+// lesson-td: temporal-difference prediction (Sutton & Barto chapters 6, 7 and 12).
+//
+// Sections: TD(0) and constant-α MC estimates on the random walk after 0, 1, 10 and 100 episodes
+// (Example 6.2, left); their RMS error curves for the book's step sizes (Example 6.2, right);
+// batch TD(0) against batch MC (Figure 6.2); n-step TD on the 19-state walk, RMS against α for
+// n = 1 ... 512 (Figure 7.2); TD(λ) on the same walk (Figure 12.6); TD(0) and MC on the 4×4
+// gridworld of Example 4.1, or on any map with --map, beside the exact v_π.
+//
+// Averaged experiments run on --threads threads. Run r of an experiment draws from its own
+// stream derive_seed(seed, experiment), r, and the runs are summed in run order, so the numbers do
+// not depend on the thread count.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/mdp_view.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/grid.hpp"
+#include "lessons/text/table.hpp"
+#include "mdp/gridworld_map.hpp"
+#include "mdp/gridworlds.hpp"
+#include "mdp/mdp_environment.hpp"
+#include "mdp/policy.hpp"
+#include "mdp/random_walk.hpp"
+#include "mdp/rng.hpp"
+#include "mdp/trajectory.hpp"
+#include "tabular/batch_prediction.hpp"
+#include "tabular/episode_loop.hpp"
+#include "tabular/mc_prediction.hpp"
+#include "tabular/n_step_td.hpp"
+#include "tabular/policy_evaluation.hpp"
+#include "tabular/q_value_iteration.hpp"
+#include "tabular/td_lambda.hpp"
+#include "tabular/td_zero.hpp"
+#include "tabular/update_trace.hpp"
+
+namespace {
+
+using rl::Action;
+using rl::Rng;
+using rl::State;
+using rl::mdp::FiniteMdp;
+using rl::mdp::Values;
+using rl::tabular::Update;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kMaxBatchEpisodes = 250;
+
+struct Settings {
+  int episodes = 100;        // Example 6.2 and Figure 6.2
+  int runs = 100;            // runs of every averaged curve
+  double alpha = 0.1;        // step size of the Example 6.2 estimates (left figure)
+  double epsilon = 1.0;      // --map: ε-greedy on q* (1: the equiprobable random policy)
+  double gamma = kNaN;       // NaN: each problem's own γ
+  std::string map_file;      // --map FILE: the gridworld section on this map
+  int grid_episodes = 5000;  // episodes of the gridworld section
+  double grid_alpha = 0.01;  // TD(0) step size of the gridworld section
+  int threads = 2;
+};
+
+// Experiments, numbered for their random streams.
+enum Experiment : std::uint64_t {
+  kSnapshots = 1,
+  kRmsCurves = 100,
+  kBatch = 200,
+  kNStep = 1000,
+  kLambda = 100000,
+  kGrid = 900000,
+};
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+
+// The mean over `runs` runs of the vector that run(r, result) fills (result has `size` entries,
+// zeroed). Runs are spread over `threads` threads and summed in run order afterwards.
+std::vector<double> mean_over_runs(int runs, int size, int threads,
+                                   const std::function<void(int, std::vector<double>&)>& run) {
+  std::vector<std::vector<double>> results(static_cast<std::size_t>(runs),
+                                           std::vector<double>(static_cast<std::size_t>(size)));
+  const int workers = std::max(1, std::min(threads, runs));
+  auto work = [&](int part) {
+    for (int r = part; r < runs; r += workers) run(r, results[static_cast<std::size_t>(r)]);
+  };
+  std::vector<std::thread> pool;
+  for (int part = 1; part < workers; ++part) pool.emplace_back(work, part);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  std::vector<double> mean(static_cast<std::size_t>(size), 0.0);
+  for (const std::vector<double>& r : results) {
+    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += r[i];
+  }
+  for (double& m : mean) m /= static_cast<double>(runs);
+  return mean;
+}
+
+// sqrt of the mean squared error over the non-terminal states (S&B's "RMS error, averaged over
+// states").
+double rms_error(const FiniteMdp& mdp, const Values& v, const Values& truth) {
+  double sum = 0.0;
+  int count = 0;
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    if (mdp.is_terminal(s)) continue;
+    const double e = v(s) - truth(s);
+    sum += e * e;
+    ++count;
+  }
+  return std::sqrt(sum / count);
+}
+
+// The transition of step t of an episode, as the episode loop would pass it to update().
+rl::mdp::Transition step_of(const rl::mdp::Episode& ep, int t) {
+  const std::size_t i = static_cast<std::size_t>(t);
+  const bool last = t == ep.length() - 1;
+  return {ep.states[i],          ep.actions[i],
+          ep.rewards[i],         last ? ep.final_state : ep.states[i + 1],
+          last && ep.terminated, last && ep.truncated};
+}
+
+// One episode of the walk's single action.
+rl::mdp::Episode walk_episode(rl::mdp::MdpEnvironment& env, Rng& rng) {
+  return rl::mdp::run_episode(
+      env, [](State, Rng&) { return Action{0}; }, rng, 1'000'000);
+}
+
+std::string number(double x) {
+  return fmt::format("{:g}", x);
+}
+
+// Prints blocks side by side, as many on a line as fit in 100 columns.
+void print_blocks(rl::cli::Output& out, const std::vector<std::string>& blocks) {
+  std::vector<std::string> line;
+  int width = 0;
+  for (const std::string& block : blocks) {
+    int block_width = 0;
+    for (std::size_t at = 0, nl; at < block.size(); at = nl + 1) {
+      nl = block.find('\n', at);
+      if (nl == std::string::npos) nl = block.size();
+      block_width = std::max(block_width, rl::text::display_width(block.substr(at, nl - at)));
+    }
+    if (!line.empty() && width + 4 + block_width > 100) {
+      out.print(rl::text::side_by_side(line, 4));
+      out.line();
+      line.clear();
+      width = 0;
+    }
+    width += (line.empty() ? 0 : 4) + block_width;
+    line.push_back(block);
+  }
+  if (!line.empty()) out.print(rl::text::side_by_side(line, 4));
+  out.line();
+}
+
+// α = 0.05, 0.10, ..., 1 (0.1, 0.2, ..., 1 with --quick).
+std::vector<double> alpha_grid(bool quick) {
+  std::vector<double> alphas;
+  const int steps = quick ? 10 : 20;
+  for (int k = 1; k <= steps; ++k) alphas.push_back(static_cast<double>(k) / steps);
+  return alphas;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Example 6.2 (left): estimates after 0, 1, 10 and 100 episodes
+
+void print_snapshots(rl::cli::Output& out, const FiniteMdp& walk, const Values& truth,
+                     const Settings& s, double gamma) {
+  out.heading("Example 6.2: TD(0) and constant-alpha MC on the random walk",
+              fmt::format("States A-E in a row, start in C, left or right with probability "
+                          "1/2; +1 for leaving on the right,\n0 otherwise, gamma = {}. Both start "
+                          "from V = 0.5 and learn from the same {} episodes, alpha = {}.",
+                          number(gamma), s.episodes, number(s.alpha)));
+  out.formula(
+      "TD(0):  V(S_t) <- V(S_t) + alpha [ R_{t+1} + gamma V(S_{t+1}) - V(S_t) ]   after each step "
+      "(6.2)\n    MC:     V(S_t) <- V(S_t) + alpha [ G_t - V(S_t) ]   for every t, at the end of "
+      "the "
+      "episode (6.1)");
+
+  const int n = walk.num_states();
+  rl::tabular::TdZero td(n, {.alpha = s.alpha, .gamma = gamma, .initial_value = 0.5});
+  rl::tabular::McPrediction mc(n, {.visits = rl::tabular::Visits::Every,
+                                   .alpha = s.alpha,
+                                   .gamma = gamma,
+                                   .initial_value = 0.5});
+  rl::mdp::MdpEnvironment env(walk);
+  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kSnapshots));
+  const rl::tabular::TraceLabels labels{.state = [&](State x) { return walk.state_name(x); },
+                                        .unicode = out.style().unicode,
+                                        .precision = 3};
+
+  std::vector<int> marks;
+  for (const int k : {0, 1, 10, 100}) {
+    if (k < s.episodes) marks.push_back(k);
+  }
+  marks.push_back(s.episodes);
+  std::vector<Values> td_at;
+  std::vector<Values> mc_at;
+  auto snapshot = [&](int k) {
+    td_at.push_back(td.v());
+    mc_at.push_back(mc.v());
+    if (out.options().step) {
+      std::string row = fmt::format("  after k = {:>3}   TD:", k);
+      for (State x = 1; x + 1 < n; ++x) row += fmt::format(" {:.3f}", td.v()(x));
+      row += "   MC:";
+      for (State x = 1; x + 1 < n; ++x) row += fmt::format(" {:.3f}", mc.v()(x));
+      out.line(row);
+      out.pause(fmt::format("episode {}", k));
+    }
+  };
+  snapshot(0);
+  for (int e = 1; e <= s.episodes; ++e) {
+    const rl::mdp::Episode ep = walk_episode(env, rng);
+    if (out.trace()) out.line(fmt::format("episode {} ({} steps)", e, ep.length()));
+    for (int t = 0; t < ep.length(); ++t) {
+      const Update u = td.update(step_of(ep, t));
+      if (out.trace()) out.line("  TD(0) " + rl::tabular::format_update(u, labels));
+    }
+    for (const Update& u : mc.update_episode(ep)) {
+      if (out.trace()) out.line("  MC    " + rl::tabular::format_update(u, labels));
+    }
+    if (std::find(marks.begin(), marks.end(), e) != marks.end()) snapshot(e);
+  }
+
+  std::vector<rl::text::Series> series;
+  for (std::size_t m = 0; m < marks.size(); ++m) {
+    const std::string name =
+        marks[m] == 1 ? "after 1 episode" : fmt::format("after {} episodes", marks[m]);
+    rl::text::Series line{.name = name, .y = {}, .x = {}};
+    for (State x = 1; x + 1 < n; ++x) {
+      line.x.push_back(x);
+      line.y.push_back(td_at[m](x));
+    }
+    series.push_back(std::move(line));
+  }
+  rl::text::Series true_line{.name = "true values", .y = {}, .x = {}};
+  for (State x = 1; x + 1 < n; ++x) {
+    true_line.x.push_back(x);
+    true_line.y.push_back(truth(x));
+  }
+  series.push_back(std::move(true_line));
+  std::string after;
+  for (std::size_t m = 0; m < marks.size(); ++m) {
+    after += fmt::format("{}{}", m == 0 ? "" : (m + 1 == marks.size() ? " and " : ", "), marks[m]);
+  }
+  out.chart(series, {.title = fmt::format("TD(0) estimates after {} episodes (S&B Example 6.2, "
+                                          "left)",
+                                          after),
+                     .x_label = "state (1 = A ... 5 = E)",
+                     .y_label = "estimated value",
+                     .height = 12});
+
+  rl::text::Table table;
+  table.title = "Estimated values of the random walk (Example 6.2)";
+  table.row_label_header = "state";
+  table.columns = {"true"};
+  for (const int k : marks) table.columns.push_back(fmt::format("TD {}", k));
+  for (const int k : marks) table.columns.push_back(fmt::format("MC {}", k));
+  for (State x = 1; x + 1 < n; ++x) {
+    std::vector<rl::text::Cell> row = {truth(x)};
+    for (const Values& v : td_at) row.emplace_back(v(x));
+    for (const Values& v : mc_at) row.emplace_back(v(x));
+    table.add_row(walk.state_name(x), std::move(row));
+  }
+  std::vector<rl::text::Cell> rms = {0.0};
+  for (const Values& v : td_at) rms.emplace_back(rms_error(walk, v, truth));
+  for (const Values& v : mc_at) rms.emplace_back(rms_error(walk, v, truth));
+  table.add_row("RMS", std::move(rms));
+  out.table(table);
+  out.notice(
+      "after the first episode TD(0) has changed one value only: its TD error R + V(S') - V(S) "
+      "is 0 while both estimates are 0.5, so only the state next to the exit moves (by alpha "
+      "times 0.5: 0.05 with alpha = 0.1), whereas MC moves every state of the episode towards "
+      "the episode's return. After 100 episodes TD is close to the true 1/6 ... 5/6, and it "
+      "keeps fluctuating around them because alpha is constant (S&B Exercise 6.3).");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Example 6.2 (right): RMS error curves
+
+void print_rms_curves(rl::cli::Output& out, const FiniteMdp& walk, const Values& truth,
+                      const Settings& s, double gamma) {
+  struct Method {
+    bool td;
+    double alpha;
+  };
+  const std::vector<Method> methods = {{true, 0.05},  {true, 0.1},   {true, 0.15}, {false, 0.01},
+                                       {false, 0.02}, {false, 0.03}, {false, 0.04}};
+  out.heading("Example 6.2 (right): RMS error of TD(0) and constant-alpha MC, by episode",
+              fmt::format("The same walk; RMS over the 5 states, averaged over {} runs, V_0 = 0.5.",
+                          s.runs));
+  out.formula(
+      "RMS(V) = sqrt( (1/5) sum_s (V(s) - v_pi(s))^2 ),   v_pi from the exact solve (1/6 ... 5/6)");
+
+  const int n = walk.num_states();
+  const int points = s.episodes + 1;
+  std::vector<rl::text::Series> series;
+  rl::text::Table table;
+  table.title = fmt::format("RMS error after k episodes, mean of {} runs", s.runs);
+  table.row_label_header = "method";
+  std::vector<int> shown;
+  for (const int k : {0, 1, 10, 25, 50, 75, 100}) {
+    if (k < s.episodes) shown.push_back(k);
+  }
+  shown.push_back(s.episodes);
+  for (const int k : shown) table.columns.push_back(fmt::format("k = {}", k));
+
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    const Method method = methods[m];
+    const std::uint64_t stream = rl::derive_seed(out.seed(), kRmsCurves + m);
+    const std::vector<double> curve =
+        mean_over_runs(s.runs, points, s.threads, [&](int r, std::vector<double>& rms) {
+          rl::mdp::MdpEnvironment env(walk);
+          Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
+          rl::tabular::TdZero td(n, {.alpha = method.alpha, .gamma = gamma, .initial_value = 0.5});
+          rl::tabular::McPrediction mc(n, {.visits = rl::tabular::Visits::Every,
+                                           .alpha = method.alpha,
+                                           .gamma = gamma,
+                                           .initial_value = 0.5});
+          rms[0] = rms_error(walk, method.td ? td.v() : mc.v(), truth);
+          for (int e = 1; e < points; ++e) {
+            if (method.td) {
+              rl::tabular::run_episode(env, td, rng);
+            } else {
+              rl::tabular::run_episode(env, mc, rng);
+            }
+            rms[static_cast<std::size_t>(e)] = rms_error(walk, method.td ? td.v() : mc.v(), truth);
+          }
+        });
+    const std::string name =
+        fmt::format("{} alpha={}", method.td ? "TD" : "MC", number(method.alpha));
+    rl::text::Series line{.name = name, .y = curve, .x = {}};
+    for (int e = 0; e < points; ++e) line.x.push_back(e);
+    series.push_back(std::move(line));
+    std::vector<rl::text::Cell> row;
+    for (const int k : shown) row.emplace_back(curve[static_cast<std::size_t>(k)]);
+    table.add_row(name, std::move(row));
+  }
+  out.chart(series, {.title = "Empirical RMS error, averaged over states and runs (S&B Example "
+                              "6.2, right)",
+                     .x_label = "walks / episodes",
+                     .y_label = "RMS error"});
+  out.table(table);
+  out.pause("Example 6.2");
+  out.notice(
+      "TD is below MC at every step size here: TD(0) uses the estimate of the next state, which "
+      "on this Markov chain is information MC ignores. Larger alpha learns faster and then "
+      "levels off higher (the noise of a constant step size); the TD curve for alpha = 0.15 even "
+      "rises again slightly after its early minimum.");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 6.2: batch training
+
+void print_batch(rl::cli::Output& out, const FiniteMdp& walk, const Values& truth,
+                 const Settings& s, double gamma) {
+  // The cost of batch training grows with the square of the number of episodes (each solve
+  // takes about 1/α sweeps, and α must shrink as the batch grows), so the figure stops at 250.
+  const int points = std::min(s.episodes, kMaxBatchEpisodes);
+  // α·N(s) must stay below 1 for the sweeps to converge; C is visited about 3 times an episode.
+  const double alpha = std::min(0.001, 1.0 / (10.0 * points));
+  const double theta = 1e-6;
+  out.heading("Figure 6.2: batch TD(0) and batch MC on the random walk",
+              fmt::format("After each episode, all episodes so far are presented again and again "
+                          "(alpha = {}) until no value\nchanges by {} or more in a sweep. RMS over "
+                          "the 5 states, {} episodes, mean of {} runs.",
+                          number(alpha), number(theta), points, s.runs));
+  out.formula(
+      "Delta V(S_t) += alpha [ target_t - V(S_t) ] for every step t of the batch, then "
+      "V <- V + Delta V\n    target_t = R_{t+1} + gamma V(S_{t+1}) (batch TD)  or  G_t (batch MC)");
+
+  const int n = walk.num_states();
+
+  const std::uint64_t stream = rl::derive_seed(out.seed(), kBatch);
+  // Per run: RMS of batch TD after each episode, then RMS of batch MC, then the sweeps made.
+  const std::vector<double> result =
+      mean_over_runs(s.runs, 2 * points + 2, s.threads, [&](int r, std::vector<double>& res) {
+        rl::mdp::MdpEnvironment env(walk);
+        Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
+        rl::tabular::BatchPrediction td(n, {.method = rl::tabular::BatchMethod::Td,
+                                            .alpha = alpha,
+                                            .gamma = gamma,
+                                            .theta = theta,
+                                            .initial_value = 0.5});
+        rl::tabular::BatchPrediction mc(n, {.method = rl::tabular::BatchMethod::MonteCarlo,
+                                            .alpha = alpha,
+                                            .gamma = gamma,
+                                            .theta = theta,
+                                            .initial_value = 0.5});
+        for (int e = 0; e < points; ++e) {
+          const rl::mdp::Episode ep = walk_episode(env, rng);
+          td.add_episode(ep);
+          mc.add_episode(ep);
+          res[2 * static_cast<std::size_t>(points)] += td.solve().sweeps;
+          res[2 * static_cast<std::size_t>(points) + 1] += mc.solve().sweeps;
+          res[static_cast<std::size_t>(e)] = rms_error(walk, td.v(), truth);
+          res[static_cast<std::size_t>(points + e)] = rms_error(walk, mc.v(), truth);
+        }
+      });
+  rl::text::Series td_line{.name = "batch TD", .y = {}, .x = {}};
+  rl::text::Series mc_line{.name = "batch MC", .y = {}, .x = {}};
+  for (int e = 0; e < points; ++e) {
+    td_line.x.push_back(e + 1);
+    td_line.y.push_back(result[static_cast<std::size_t>(e)]);
+    mc_line.x.push_back(e + 1);
+    mc_line.y.push_back(result[static_cast<std::size_t>(points + e)]);
+  }
+  out.chart({td_line, mc_line},
+            {.title = "Batch training: RMS error averaged over states and runs (S&B Figure 6.2)",
+             .x_label = "walks / episodes",
+             .y_label = "RMS error",
+             .height = 12});
+  rl::text::Table table;
+  table.title = "Batch training: RMS error after k episodes";
+  table.row_label_header = "method";
+  std::vector<int> shown;
+  for (const int k : {1, 10, 25, 50, 75}) {
+    if (k < points) shown.push_back(k);
+  }
+  shown.push_back(points);
+  for (const int k : shown) table.columns.push_back(fmt::format("k = {}", k));
+  table.columns.push_back("sweeps/episode");
+  table.precision.assign(shown.size(), 3);
+  table.precision.push_back(0);
+  for (const bool is_td : {true, false}) {
+    std::vector<rl::text::Cell> row;
+    for (const int k : shown) {
+      row.emplace_back(result[static_cast<std::size_t>((is_td ? 0 : points) + k - 1)]);
+    }
+    row.emplace_back(result[2 * static_cast<std::size_t>(points) + (is_td ? 0 : 1)] / points);
+    table.add_row(is_td ? "batch TD" : "batch MC", std::move(row));
+  }
+  out.table(table);
+  out.pause("Figure 6.2");
+  out.notice(
+      "with the same episodes and unlimited replay, TD is still better. Batch MC converges to "
+      "the average return seen from each state, which minimizes the error on the batch; batch "
+      "TD converges to the value of the maximum-likelihood Markov model of the batch (the "
+      "certainty-equivalence estimate), which is the better guess of the future on a Markov "
+      "process (S&B Example 6.4).");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 7.2: n-step TD on the 19-state walk
+
+// Mean over the first `episodes` episodes of the RMS at the end of each, for a learner.
+template <class Learner>
+double mean_rms_over_episodes(Learner& learner, rl::mdp::MdpEnvironment& env, Rng& rng,
+                              const FiniteMdp& walk, const Values& truth, int episodes) {
+  double sum = 0.0;
+  for (int e = 0; e < episodes; ++e) {
+    rl::tabular::run_episode(env, learner, rng);
+    sum += rms_error(walk, learner.v(), truth);
+  }
+  return sum / episodes;
+}
+
+// An RMS error for a table; estimates that blew up (a step size too large for the method) are
+// shown as "> 10" rather than as 30-digit numbers.
+rl::text::Cell rms_cell(double rms) {
+  if (rms < 10.0) return rms;
+  return std::string("> 10");  // NaN too: inf − inf after an overflow
+}
+
+struct Sweep {
+  std::vector<double> alphas;
+  std::vector<std::vector<double>> rms;  // [parameter][alpha]
+};
+
+void print_parameter_chart(rl::cli::Output& out, const Sweep& sweep,
+                           const std::vector<std::string>& names, const std::string& title,
+                           const std::string& table_title) {
+  std::vector<rl::text::Series> series;
+  for (std::size_t p = 0; p < names.size(); ++p) {
+    series.push_back({.name = names[p], .y = sweep.rms[p], .x = sweep.alphas});
+  }
+  out.chart(series, {.title = title,
+                     .x_label = "alpha",
+                     .y_label = "RMS, first 10 episodes",
+                     .height = 18,
+                     .y_min = 0.25,
+                     .y_max = 0.55});
+  rl::text::Table table;
+  table.title = table_title + " (> 10: the estimates blew up)";
+  table.row_label_header = "alpha";
+  table.columns = names;
+  for (std::size_t a = 0; a < sweep.alphas.size(); ++a) {
+    std::vector<rl::text::Cell> row;
+    for (std::size_t p = 0; p < names.size(); ++p) row.push_back(rms_cell(sweep.rms[p][a]));
+    table.add_row(number(sweep.alphas[a]), std::move(row));
+  }
+  out.table(table);
+}
+
+void print_n_step(rl::cli::Output& out, const FiniteMdp& walk19, const Values& truth,
+                  const Settings& s, double gamma) {
+  constexpr int kEpisodes = 10;
+  out.heading("Figure 7.2: n-step TD on the 19-state random walk",
+              fmt::format("19 states, start in the middle, -1 for leaving on the left, +1 on the "
+                          "right: v(i) = i/10 - 1.\nV_0 = 0. RMS over the states after each of "
+                          "the first {} episodes, averaged over them and {} runs.",
+                          kEpisodes, s.runs));
+  out.formula(
+      "G_{t:t+n} = R_{t+1} + gamma R_{t+2} + ... + gamma^{n-1} R_{t+n} + gamma^n V(S_{t+n})   "
+      "(7.1)\n    V(S_t) <- V(S_t) + alpha [ G_{t:t+n} - V(S_t) ]   (7.2)");
+
+  const std::vector<int> ns = {1, 2, 4, 8, 16, 32, 64, 128, 256, 512};
+  Sweep sweep{.alphas = alpha_grid(out.quick()), .rms = {}};
+  const int n_states = walk19.num_states();
+  const int num_alphas = static_cast<int>(sweep.alphas.size());
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < ns.size(); ++i) {
+    const int n = ns[i];
+    const std::uint64_t stream = rl::derive_seed(out.seed(), kNStep + i);
+    sweep.rms.push_back(
+        mean_over_runs(s.runs, num_alphas, s.threads, [&](int r, std::vector<double>& res) {
+          rl::mdp::MdpEnvironment env(walk19);
+          for (int a = 0; a < num_alphas; ++a) {
+            Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
+                                   static_cast<std::uint64_t>(r));
+            rl::tabular::NStepTd td(n_states, {.n = n, .alpha = sweep.alphas[a], .gamma = gamma});
+            res[static_cast<std::size_t>(a)] =
+                mean_rms_over_episodes(td, env, rng, walk19, truth, kEpisodes);
+          }
+        }));
+    names.push_back(fmt::format("n={}", n));
+  }
+  print_parameter_chart(out, sweep, names,
+                        "n-step TD: average RMS error over the first 10 episodes (S&B Figure 7.2)",
+                        "n-step TD: mean RMS, first 10 episodes");
+  out.pause("Figure 7.2");
+  out.notice(
+      "an intermediate n is best: n = 1 (TD(0)) propagates the final reward back one state per "
+      "episode, while large n approach Monte Carlo and its noisy returns, which only tolerate "
+      "small step sizes (their curves leave the chart at large alpha). Here n = 4 with alpha "
+      "around 0.4 gives about the lowest error, as in the book.");
+}
+
+// ---------------------------------------------------------------------------------------------
+// TD(λ) on the 19-state walk (Figure 12.6)
+
+void print_td_lambda(rl::cli::Output& out, const FiniteMdp& walk19, const Values& truth,
+                     const Settings& s, double gamma) {
+  constexpr int kEpisodes = 10;
+  out.heading("Figure 12.6: TD(lambda) on the 19-state random walk",
+              "The same walk and measure as Figure 7.2, with eligibility traces instead of "
+              "n-step returns.");
+  out.formula(
+      "z <- gamma lambda z, then z(S_t) <- z(S_t) + 1 (accumulating) or 1 (replacing)   (12.5)\n"
+      "    delta = R_{t+1} + gamma V(S_{t+1}) - V(S_t)   (12.6)\n"
+      "    V(s) <- V(s) + alpha delta z(s)   for every state s   (12.7)");
+
+  const std::vector<double> lambdas = {0.0, 0.4, 0.8, 0.9, 0.95, 0.975, 0.99, 1.0};
+  const std::vector<double> alphas = alpha_grid(out.quick());
+  const int num_alphas = static_cast<int>(alphas.size());
+  const int n_states = walk19.num_states();
+  Sweep accumulating{.alphas = alphas, .rms = {}};
+  Sweep replacing{.alphas = alphas, .rms = {}};
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < lambdas.size(); ++i) {
+    const std::uint64_t stream = rl::derive_seed(out.seed(), kLambda + i);
+    // Per run: the RMS of every α with accumulating traces, then with replacing traces. Both
+    // kinds see the same episodes (the walk does not depend on the learner).
+    const std::vector<double> both =
+        mean_over_runs(s.runs, 2 * num_alphas, s.threads, [&](int r, std::vector<double>& res) {
+          rl::mdp::MdpEnvironment env(walk19);
+          for (int k = 0; k < 2; ++k) {
+            for (int a = 0; a < num_alphas; ++a) {
+              Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
+                                     static_cast<std::uint64_t>(r));
+              rl::tabular::TdLambda td(n_states,
+                                       {.lambda = lambdas[i],
+                                        .alpha = alphas[static_cast<std::size_t>(a)],
+                                        .gamma = gamma,
+                                        .traces = k == 0 ? rl::tabular::TraceKind::Accumulating
+                                                         : rl::tabular::TraceKind::Replacing});
+              res[static_cast<std::size_t>(k * num_alphas + a)] =
+                  mean_rms_over_episodes(td, env, rng, walk19, truth, kEpisodes);
+            }
+          }
+        });
+    accumulating.rms.emplace_back(both.begin(), both.begin() + num_alphas);
+    replacing.rms.emplace_back(both.begin() + num_alphas, both.end());
+    names.push_back(fmt::format("l={}", number(lambdas[i])));
+  }
+  print_parameter_chart(out, accumulating, names,
+                        "TD(lambda), accumulating traces: average RMS error over the first 10 "
+                        "episodes (S&B Figure 12.6)",
+                        "TD(lambda), accumulating traces: mean RMS, first 10 episodes");
+
+  rl::text::Table best;
+  best.title = "The best alpha for each lambda, by trace kind";
+  best.row_label_header = "lambda";
+  best.columns = {"accumulating: alpha", "RMS", "replacing: alpha", "RMS"};
+  best.precision = {2, 3, 2, 3};
+  for (std::size_t i = 0; i < lambdas.size(); ++i) {
+    std::vector<rl::text::Cell> row;
+    for (const Sweep* sweep : {&accumulating, &replacing}) {
+      std::size_t arg = 0;
+      for (std::size_t a = 1; a < alphas.size(); ++a) {
+        if (sweep->rms[i][a] < sweep->rms[i][arg]) arg = a;
+      }
+      row.emplace_back(alphas[arg]);
+      row.emplace_back(sweep->rms[i][arg]);
+    }
+    best.add_row(number(lambdas[i]), std::move(row));
+  }
+  out.table(best);
+  out.pause("Figure 12.6");
+  out.notice(
+      "lambda plays the part of n: lambda = 0 is TD(0) (the n = 1 curve of Figure 7.2), lambda "
+      "near 1 approaches Monte Carlo, and intermediate values do best, like intermediate n. With "
+      "accumulating traces and lambda near 1, a state revisited often gets a trace above 1, and "
+      "a large alpha makes the estimates blow up; replacing traces cap each trace at 1, "
+      "tolerate larger alpha and do better at every lambda near 1.");
+}
+
+// ---------------------------------------------------------------------------------------------
+// TD(0) and MC on a gridworld (Example 4.1, or --map)
+
+struct GridProblem {
+  FiniteMdp mdp;
+  rl::mdp::TabularPolicy policy{0, 0};
+  Values truth;
+  double gamma = 1.0;
+  std::string policy_name;
+};
+
+// ε-greedy with respect to q*: ε/|A(s)| on every legal action, 1 − ε shared by the optimal ones.
+rl::mdp::TabularPolicy epsilon_greedy_on_optimal(const FiniteMdp& mdp, double gamma,
+                                                 double epsilon) {
+  const rl::tabular::QValueIterationResult vi =
+      rl::tabular::q_value_iteration(mdp, {.gamma = gamma, .theta = 1e-10});
+  if (!vi.converged) {
+    throw rl::InvalidOption(fmt::format(
+        "--epsilon {}: value iteration on {} did not converge with gamma = {}, so there is no "
+        "optimal policy to be epsilon-greedy about; use --epsilon 1 (the random policy) or a "
+        "gamma below 1",
+        epsilon, mdp.name(), gamma));
+  }
+  rl::mdp::TabularPolicy pi(mdp.num_states(), mdp.num_actions());
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    const std::span<const Action> legal = mdp.legal_actions(s);
+    const std::span<const Action> best = vi.optimal_actions[s];
+    for (const Action a : legal) pi.set(s, a, epsilon / static_cast<double>(legal.size()));
+    for (const Action a : best) {
+      pi.set(s, a, pi.prob(s, a) + (1.0 - epsilon) / static_cast<double>(best.size()));
+    }
+  }
+  return pi;
+}
+
+GridProblem make_grid_problem(const Settings& s) {
+  GridProblem p{.mdp = s.map_file.empty()
+                           ? rl::mdp::small_gridworld_4_1()
+                           : rl::mdp::build_gridworld(rl::mdp::load_gridworld_map(s.map_file)),
+                .policy = {0, 0},
+                .truth = {},
+                .gamma = 1.0,
+                .policy_name = {}};
+  p.gamma = std::isnan(s.gamma) ? p.mdp.gamma() : s.gamma;
+  if (s.epsilon >= 1.0) {
+    p.policy = rl::mdp::TabularPolicy::uniform(p.mdp);
+    p.policy_name = "The equiprobable random policy";
+  } else {
+    p.policy = epsilon_greedy_on_optimal(p.mdp, p.gamma, s.epsilon);
+    p.policy_name = fmt::format("The {}-greedy policy on q*", number(s.epsilon));
+  }
+  // Throws InvalidModel (exit 2) when the policy never terminates from some state with γ = 1.
+  p.truth = rl::tabular::evaluate_policy_exact(p.mdp, p.policy, p.gamma);
+  return p;
+}
+
+void print_grid(rl::cli::Output& out, const GridProblem& p, const Settings& s) {
+  const int episodes = s.grid_episodes;
+  constexpr int kMaxSteps = 10000;
+  out.heading(
+      fmt::format("TD(0) and Monte Carlo on {}", p.mdp.name()),
+      fmt::format("{}, gamma = {}: {} episodes of at most {} steps each, V_0 = 0.\nTD(0) "
+                  "with alpha = {}, first-visit MC with sample averages (alpha = 1/N), and the "
+                  "exact v_pi.",
+                  p.policy_name, number(p.gamma), episodes, kMaxSteps, number(s.grid_alpha)));
+  out.formula(
+      "exact:  v_pi = (I - gamma P_pi)^{-1} r_pi   (eq. 4.4 as a linear system)\n"
+      "    TD(0):  V(S) <- V(S) + alpha [ R + gamma V(S') - V(S) ]   (6.2)");
+
+  rl::tabular::TdZero td(p.policy, {.alpha = s.grid_alpha, .gamma = p.gamma});
+  rl::tabular::McPrediction mc(p.policy, {.visits = rl::tabular::Visits::First,
+                                          .alpha = rl::tabular::StepSize::inverse_count(),
+                                          .gamma = p.gamma});
+  rl::mdp::MdpEnvironment env(p.mdp);
+  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kGrid));
+  std::vector<bool> visited(static_cast<std::size_t>(p.mdp.num_states()), false);
+  int truncated = 0;
+  for (int e = 0; e < episodes; ++e) {
+    const rl::mdp::Episode ep = rl::mdp::run_episode(
+        env, [&](State x, Rng& r) { return p.policy.sample(x, r); }, rng, kMaxSteps);
+    for (int t = 0; t < ep.length(); ++t) {
+      td.update(step_of(ep, t));
+      visited[static_cast<std::size_t>(ep.states[static_cast<std::size_t>(t)])] = true;
+    }
+    mc.update_episode(ep);
+    if (!ep.terminated) ++truncated;
+  }
+
+  // A wide map drops decimals, then shows the values in units of 10, 100, ... until a row fits
+  // 100 columns.
+  const rl::text::GridShape shape = rl::cli::grid_shape(p.mdp);
+  const double largest = p.truth.cwiseAbs().maxCoeff();
+  int precision = largest >= 10.0 ? 1 : 2;
+  double unit = 1.0;
+  auto render = [&](const Values& v, const std::string& title) {
+    return rl::text::render_value_grid(shape, rl::cli::values_on_grid(p.mdp, v / unit),
+                                       {.title = title, .precision = precision}, out.style());
+  };
+  auto widest_line = [](const std::string& block) {
+    int widest = 0;
+    for (std::size_t at = 0, nl; at < block.size(); at = nl + 1) {
+      nl = block.find('\n', at);
+      if (nl == std::string::npos) nl = block.size();
+      widest = std::max(widest, rl::text::display_width(block.substr(at, nl - at)));
+    }
+    return widest;
+  };
+  while (widest_line(render(p.truth, "")) > 100 && (precision > 0 || largest / unit >= 10.0)) {
+    if (precision > 0) {
+      --precision;
+    } else {
+      unit *= 10.0;
+    }
+  }
+  const std::string in_units = unit > 1.0 ? fmt::format(" (in units of {:g})", unit) : "";
+  auto grid = [&](const Values& v, const std::string& name, const std::string& note) {
+    return render(v, name + in_units + note);
+  };
+  // The largest error over the states the episodes visited (the others were never updated).
+  auto max_error = [&](const Values& v) {
+    double worst = 0.0;
+    for (State x = 0; x < p.mdp.num_states(); ++x) {
+      if (visited[static_cast<std::size_t>(x)]) {
+        worst = std::max(worst, std::abs(v(x) - p.truth(x)));
+      }
+    }
+    return worst;
+  };
+  print_blocks(out, {grid(p.truth, "exact v_pi", ""),
+                     grid(td.v(), "TD(0)", fmt::format(", max error {:.2f}", max_error(td.v()))),
+                     grid(mc.v(), "MC", fmt::format(", max error {:.2f}", max_error(mc.v())))});
+  int unvisited = 0;
+  for (State x = 0; x < p.mdp.num_states(); ++x) {
+    if (!p.mdp.is_terminal(x) && !visited[static_cast<std::size_t>(x)]) ++unvisited;
+  }
+  if (unvisited > 0) {
+    out.line(fmt::format(
+        "  {} states were never visited: their estimates stay 0 and are left out of the "
+        "max errors.",
+        unvisited));
+  }
+  if (truncated > 0) {
+    out.line(
+        fmt::format("  {} episodes hit the {}-step limit: MC drops them (no complete "
+                    "return); TD(0) uses them.",
+                    truncated, kMaxSteps));
+  }
+  out.line();
+  out.notice(
+      "both approach the exact values of the linear solve. MC averages complete returns, "
+      "so each estimate is unbiased and its error shrinks like 1/sqrt(visits); TD(0) with a "
+      "constant alpha keeps some noise, and from V = 0 it needs many episodes before the "
+      "terminal's information has spread to the far cells. Try --grid-alpha 0.1 (faster, "
+      "noisier) or --grid-alpha 0.001 (slower, smoother).");
+}
+
+int run_lesson_td(int argc, char** argv) {
+  rl::cli::LessonApp app("lesson-td",
+                         "TD prediction: TD(0) against Monte Carlo on the random walk, batch "
+                         "training, n-step TD, TD(lambda)");
+  Settings s;
+  app.add_count("--episodes", s.episodes,
+                "Episodes of Example 6.2 and Figure 6.2 (there at most 250)", 1, 100000);
+  app.add_count("--runs", s.runs, "Runs averaged in every curve", 1, 100000);
+  app.add_real("--alpha", s.alpha, "Step size of TD(0) and MC in the Example 6.2 estimates", 1e-6,
+               1.0);
+  app.add_probability("--epsilon", s.epsilon,
+                      "Gridworld section: evaluate the epsilon-greedy policy on q* (1: random)");
+  app.add_probability("--gamma", s.gamma, "Discount (default: each problem's own, 1 here)");
+  app.add_text("--map", s.map_file, "Gridworld section on this map file (see README)");
+  app.add_count("--grid-episodes", s.grid_episodes, "Episodes of the gridworld section", 1,
+                10'000'000);
+  app.add_real("--grid-alpha", s.grid_alpha, "TD(0) step size of the gridworld section", 1e-6, 1.0);
+  app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  rl::cli::Output& out = app.out();
+  if (out.quick()) s.runs = std::min(s.runs, 10);
+
+  // Build and check everything before printing anything.
+  const FiniteMdp walk = rl::mdp::random_walk();
+  const FiniteMdp walk19 = rl::mdp::random_walk_19();
+  const double gamma = std::isnan(s.gamma) ? walk.gamma() : s.gamma;
+  const Values truth =
+      rl::tabular::evaluate_policy_exact(walk, rl::mdp::TabularPolicy::uniform(walk), gamma);
+  const Values truth19 =
+      rl::tabular::evaluate_policy_exact(walk19, rl::mdp::TabularPolicy::uniform(walk19), gamma);
+  const GridProblem grid = make_grid_problem(s);
+
+  out.heading("Temporal-difference prediction (Sutton & Barto, chapters 6, 7 and 12)",
+              "Learning v_pi from sampled episodes: bootstrapping (TD) against complete returns "
+              "(Monte Carlo)");
+  print_snapshots(out, walk, truth, s, gamma);
+  print_rms_curves(out, walk, truth, s, gamma);
+  print_batch(out, walk, truth, s, gamma);
+  print_n_step(out, walk19, truth19, s, gamma);
+  print_td_lambda(out, walk19, truth19, s, gamma);
+  print_grid(out, grid, s);
+  return 0;
+}
+
+const rl::cli::Registrar registrar{
+    {.name = "lesson-td",
+     .summary = "TD prediction: TD(0) vs MC, batch training, n-step TD, TD(lambda)",
+     .figure = "S&B Ex. 6.2, Fig 6.2, 7.2, 12.6, Ex. 4.1",
+     .run = run_lesson_td,
+     .order = 30}};
+
+}  // namespace
