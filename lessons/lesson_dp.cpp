@@ -129,17 +129,62 @@ State most_likely_start(const FiniteMdp& mdp) {
 
 // --- Grids ---------------------------------------------------------------------------------
 
-std::string value_grid(const FiniteMdp& mdp, const Values& v, const std::string& title,
-                       int precision, const rl::text::Style& style) {
-  return rl::text::render_value_grid(
-      rl::cli::grid_shape(mdp), rl::cli::values_on_grid(mdp, v),
-      {.title = title, .precision = precision, .heat = true, .cell_width = 0}, style);
+int block_width(const std::string& block) {
+  int width = 0;
+  for (const std::string& l : rl::text::split_lines(block)) {
+    width = std::max(width, rl::text::display_width(l));
+  }
+  return width;
 }
 
+// A grid too wide for boxes, as a plain table: one row per grid row, one column per grid column.
+std::string grid_as_table(const FiniteMdp& mdp, const std::vector<double>& cells,
+                          const std::string& title, int precision, const rl::text::Style& style) {
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  rl::text::Table table;
+  table.title = title + " (rows × columns of the grid)";
+  table.default_precision = precision;
+  for (int col = 0; col < shape.cols; ++col) table.columns.push_back(std::to_string(col));
+  for (int row = 0; row < shape.rows; ++row) {
+    std::vector<rl::text::Cell> line;
+    for (int col = 0; col < shape.cols; ++col) {
+      const double value = cells[static_cast<std::size_t>(row * shape.cols + col)];
+      if (std::isfinite(value)) {
+        line.emplace_back(value);
+      } else {
+        line.emplace_back(std::monostate{});
+      }
+    }
+    table.add_row(std::to_string(row), std::move(line));
+  }
+  return rl::text::render(table, style);
+}
+
+// v on the grid, with fewer decimals on wide grids (cliff walking, the windy gridworld) so that
+// it fits 100 columns, and as a table when even whole numbers do not fit.
+std::string value_grid(const FiniteMdp& mdp, const Values& v, const std::string& title,
+                       int precision, const rl::text::Style& style) {
+  const std::vector<double> cells = rl::cli::values_on_grid(mdp, v);
+  for (int p = precision; p >= 0; --p) {
+    std::string grid = rl::text::render_value_grid(
+        rl::cli::grid_shape(mdp), cells,
+        {.title = title, .precision = p, .heat = true, .cell_width = 0}, style);
+    if (block_width(grid) <= 100) return grid;
+  }
+  for (int p = precision; p >= 0; --p) {
+    std::string table = grid_as_table(mdp, cells, title, p, style);
+    if (block_width(table) <= 100) return table;
+  }
+  return rl::text::styled_text(title, style) + ": too wide to draw in 100 columns\n";
+}
+
+// The actions on the grid as arrows (ties: several), or a note when the grid is too wide.
 std::string arrow_grid(const FiniteMdp& mdp, const ActionSets& actions, const std::string& title,
                        const rl::text::Style& style) {
-  return rl::text::render_policy_grid(
+  std::string grid = rl::text::render_policy_grid(
       rl::cli::grid_shape(mdp), rl::cli::arrows_on_grid(mdp, to_lists(actions)), title, style);
+  if (block_width(grid) <= 100) return grid;
+  return rl::text::styled_text(title, style) + ": too wide to draw in 100 columns\n";
 }
 
 // Whether every action is a move the arrow grids can draw (up, down_left, stay, ...).
@@ -162,12 +207,9 @@ void print_blocks(const Context& c, const std::vector<std::string>& blocks, int 
     width = 0;
   };
   for (const std::string& block : blocks) {
-    int block_width = 0;
-    for (const std::string& l : rl::text::split_lines(block)) {
-      block_width = std::max(block_width, rl::text::display_width(l));
-    }
-    if (!row.empty() && width + gap + block_width > 100) flush();
-    width += (row.empty() ? 0 : gap) + block_width;
+    const int this_width = block_width(block);
+    if (!row.empty() && width + gap + this_width > 100) flush();
+    width += (row.empty() ? 0 : gap) + this_width;
     row.push_back(block);
   }
   flush();
@@ -363,18 +405,15 @@ void section_evaluation(const Context& c, const FiniteMdp& mdp, double gamma, bo
                        evaluation.values()});
 
   if (mdp.grid() && arrows_drawable(mdp) && mdp.num_states() <= 64) {
-    // Values in one row of pictures, the greedy policies in the next (the book's two columns).
-    for (std::size_t first = 0; first < snapshots.size(); first += 3) {
-      std::vector<std::string> values, policies;
-      for (std::size_t i = first; i < std::min(first + 3, snapshots.size()); ++i) {
-        const Snapshot& snap = snapshots[i];
-        const int precision = snap.k.size() == 1 && snap.k != "∞" ? 2 : 1;
-        values.push_back(value_grid(mdp, snap.values, snap.title, precision, c.out.style()));
-        const ActionSets greedy = tab::improve_policy(mdp, snap.values, gamma, 1e-9).actions;
-        policies.push_back(arrow_grid(mdp, greedy, "greedy w.r.t. v_" + snap.k, c.out.style()));
-      }
-      print_blocks(c, values, 2);
-      print_blocks(c, policies, 2);
+    // The book's two columns: v_k on the left, the greedy policy w.r.t. v_k on its right.
+    for (const Snapshot& snap : snapshots) {
+      const int precision = snap.k.size() == 1 && snap.k != "∞" ? 2 : 1;
+      const ActionSets greedy = tab::improve_policy(mdp, snap.values, gamma, 1e-9).actions;
+      print_blocks(c,
+                   {value_grid(mdp, snap.values, "v_k for " + snap.title, precision, c.out.style()),
+                    arrow_grid(mdp, greedy, "greedy policy w.r.t. v_" + snap.k, c.out.style())},
+                   4);
+      c.line();
     }
   } else if (mdp.grid()) {
     print_blocks(
@@ -393,10 +432,9 @@ void section_evaluation(const Context& c, const FiniteMdp& mdp, double gamma, bo
   const tab::EvaluationResult in_place = tab::evaluate_policy(
       mdp, pi,
       {.gamma = gamma, .theta = theta, .max_sweeps = max_sweeps, .mode = tab::SweepMode::InPlace});
-  c.line(
-      fmt::format("  converged (max |Δ| < {:g})?  synchronous: {} sweeps{}   in place: {} sweeps{}",
-                  theta, sync_sweeps, converged ? "" : " (not converged)", in_place.sweeps,
-                  in_place.converged ? "" : " (not converged)"));
+  c.line(fmt::format("  sweeps until max |Δ| < {:g}: synchronous {}{}, in place {}{}", theta,
+                     sync_sweeps, converged ? "" : " (not converged)", in_place.sweeps,
+                     in_place.converged ? "" : " (not converged)"));
   c.line("  " + exact_line);
   c.line();
   if (book) {
@@ -466,7 +504,7 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
   namespace tab = rl::tabular;
   const double theta = c.settings.theta;
   c.heading(book ? "Policy iteration versus value iteration — the course lecture's comparison"
-                 : fmt::format("Policy iteration versus value iteration on {}", mdp.name()),
+                 : std::string("Policy iteration versus value iteration"),
             fmt::format("{}: {} states, {} state-action pairs · γ = {} · θ = {:g}", mdp.name(),
                         mdp.num_states(), mdp.num_pairs(), gamma_text(gamma), theta));
   c.formula("PI: evaluate π exactly (or to θ), then π ← greedy(v_π); stop when π is stable");
@@ -580,8 +618,7 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
   rl::text::Table table;
   table.title = c.t("Policy iteration versus value iteration");
   table.row_label_header = "method";
-  table.columns = {"iterations", "sweeps",       "backups",
-                   "time ms",    "max |v − v*|", "greedy π optimal"};
+  table.columns = {"iterations", "sweeps", "backups", "time ms", "max |v − v*|", "optimal π"};
   table.precision = {0, 0, 0, 3, 1};
   for (const Run& run : runs) {
     // The greedy policy is optimal when every action it takes is optimal.
@@ -653,11 +690,9 @@ void section_gambler(const Context& c) {
                        .height = 14});
 
   const ActionSets stakes = tab::improve_policy(mdp, vi.values(), 1.0, 1e-9).actions;
-  std::vector<std::string> labels;
   std::vector<double> smallest;
   int several = 0;
   std::string examples;
-  const int step = c.out.quick() ? 7 : 1;
   for (State s = 1; s < 100; ++s) {
     if (stakes[s].size() > 1) {
       ++several;
@@ -666,18 +701,36 @@ void section_gambler(const Context& c) {
                                 action_list(mdp, stakes[s]));
       }
     }
-    if ((s - 1) % step != 0) continue;
-    labels.push_back(fmt::format("${}", s));
     smallest.push_back(stakes[s].front());
   }
-  c.out.print(rl::text::render_bar_chart(
-      labels, smallest,
-      {.title = c.t(fmt::format("Final policy: the smallest optimal stake{}",
-                                c.out.quick() ? " (every 7th capital with --quick)" : "")),
-       .width = 50,
-       .precision = 0},
-      c.out.style()));
-  c.line();
+  // The lower panel of Figure 4.3: the stake against the capital, as a chart (the shape) and as
+  // a 10 × 10 table (the numbers; row r, column c is capital 10r + c).
+  c.out.chart({{.name = "smallest optimal stake", .y = smallest, .x = capital}},
+              {.title = "Final policy: the smallest optimal stake for each capital",
+               .x_label = "capital",
+               .y_label = "stake",
+               .width = 96,
+               .height = 12,
+               .y_min = 0.0,
+               .y_max = 50.0});
+  rl::text::Table table;
+  table.title = "The same policy as numbers: capital = row + column";
+  table.row_label_header = "capital";
+  for (int column = 0; column < 10; ++column) table.columns.push_back(fmt::format("+{}", column));
+  table.default_precision = 0;
+  for (int row = 0; row < 100; row += 10) {
+    std::vector<rl::text::Cell> cells;
+    for (int column = 0; column < 10; ++column) {
+      const int s = row + column;
+      if (s >= 1 && s <= 99) {
+        cells.emplace_back(smallest[static_cast<std::size_t>(s - 1)]);
+      } else {
+        cells.emplace_back(std::monostate{});
+      }
+    }
+    table.add_row(std::to_string(row), std::move(cells));
+  }
+  c.out.table(table);
   c.line(fmt::format("  v*(50) = {:.6f} = p_h     v*(25) = {:.6f} = p_h²     v*(75) = {:.6f}",
                      vi.values()[50], vi.values()[25], vi.values()[75]));
   c.line(fmt::format("  {} of 99 capitals have more than one optimal stake, e.g. {}", several,
@@ -685,7 +738,8 @@ void section_gambler(const Context& c) {
   c.line();
   c.notice(
       "the optimal stakes are not unique: where several stakes give the same v* (to 1e-9) every "
-      "one of them is optimal, and the bar chart shows only the smallest. Figure 4.3 shows one of "
+      "one of them is optimal, and the chart and table show only the smallest. Figure 4.3 shows "
+      "one of "
       "these policies; which one a program prints depends on how it breaks ties.");
 }
 
@@ -834,15 +888,16 @@ void custom_problem(const Context& c, const FiniteMdp& mdp) {
               "no cycles: start at the terminal states, then solve each state whose successors "
               "are solved");
     c.formula("V(s) = max_a Σ_s' p(s'|s,a) [ r + γ V(s') ]   once per state, successors first");
-    std::string order;
+    // The first states in the order they were solved, one per line (at most 12).
+    c.line("  solved in this order:");
     const std::size_t shown = std::min<std::size_t>(acyclic.order.size(), 12);
     for (std::size_t i = 0; i < shown; ++i) {
       const State s = acyclic.order[i];
-      order +=
-          fmt::format("{}{} = {:.4g}", i == 0 ? "" : ", ", mdp.state_name(s), acyclic.values[s]);
+      c.line(fmt::format("    {:>3}. V({}) = {:.4g}", i + 1, mdp.state_name(s), acyclic.values[s]));
     }
-    if (shown < acyclic.order.size()) order += ", …";
-    c.line("  solved in the order " + order);
+    if (shown < acyclic.order.size()) {
+      c.line(fmt::format("    … and {} more states", acyclic.order.size() - shown));
+    }
     c.line();
   } catch (const rl::InvalidModel&) {
     // A model with cycles: value iteration it is.

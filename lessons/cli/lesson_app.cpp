@@ -52,6 +52,33 @@ void Output::line(const std::string& text) {
   out_ << text << '\n';
 }
 
+namespace {
+
+// Greedy word wrap at 100 columns: `lead` before the first line, continuation lines indented by
+// its width. Each line ends with a newline.
+std::string wrap_words(const std::string& text, const std::string& lead) {
+  const int width = 100;
+  const std::string indent(static_cast<std::size_t>(text::display_width(lead)), ' ');
+  std::istringstream words(text);
+  std::string word;
+  std::string wrapped;
+  std::string current = lead;
+  bool line_empty = true;
+  while (words >> word) {
+    if (!line_empty && text::display_width(current) + 1 + text::display_width(word) > width) {
+      wrapped += current + '\n';
+      current = indent;
+      line_empty = true;
+    }
+    if (!line_empty) current += ' ';
+    current += word;
+    line_empty = false;
+  }
+  return wrapped + current + '\n';
+}
+
+}  // namespace
+
 void Output::heading(const std::string& title, const std::string& subtitle) {
   out_ << '\n';
   if (style_.color) {
@@ -63,7 +90,12 @@ void Output::heading(const std::string& title, const std::string& subtitle) {
   const char* piece = style_.unicode ? "─" : "-";
   for (int i = 0; i < text::display_width(title); ++i) rule += piece;
   out_ << rule << '\n';
-  if (!subtitle.empty()) out_ << subtitle << '\n';
+  // A long subtitle is wrapped; one that fits is printed as written.
+  if (text::display_width(subtitle) > 100) {
+    out_ << wrap_words(subtitle, "");
+  } else if (!subtitle.empty()) {
+    out_ << subtitle << '\n';
+  }
   out_ << '\n';
 }
 
@@ -72,24 +104,7 @@ void Output::formula(const std::string& text) {
 }
 
 void Output::notice(const std::string& text) {
-  // Greedy word wrap at 100 columns, continuation lines indented under the text.
-  const std::string lead = "What to notice: ";
-  const int width = 100;
-  std::istringstream words(text);
-  std::string word;
-  std::string current = lead;
-  const std::string indent(lead.size(), ' ');
-  while (words >> word) {
-    if (text::display_width(current) + 1 + text::display_width(word) > width &&
-        current.size() > lead.size()) {
-      out_ << current << '\n';
-      current = indent;
-    } else if (current.size() > lead.size() && current != indent) {
-      current += ' ';
-    }
-    current += word;
-  }
-  out_ << current << '\n';
+  out_ << wrap_words(text, "What to notice: ");
 }
 
 void Output::table(const text::Table& table) {
