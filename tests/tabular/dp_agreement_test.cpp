@@ -46,17 +46,9 @@ TEST_P(CatalogueAgreement, ValueAndPolicyIterationAgree) {
   }
 }
 
-std::vector<mdp::ProblemEntry> small_problems() {
-  std::vector<mdp::ProblemEntry> problems;
-  for (const mdp::ProblemEntry& e : mdp::catalogue()) {
-    if (!e.large) problems.push_back(e);
-  }
-  return problems;
-}
-
-// The large entries (Jack's car rental, the binned pendulum) run in their own tests or the
-// lesson; here they would dominate the suite's run time under the sanitizers.
-INSTANTIATE_TEST_SUITE_P(Catalogue, CatalogueAgreement, ::testing::ValuesIn(small_problems()),
+// Every entry, the large ones (Jack's car rental: 1.9 million outcomes; the binned pendulum)
+// included: together about a second in the dev build.
+INSTANTIATE_TEST_SUITE_P(Catalogue, CatalogueAgreement, ::testing::ValuesIn(mdp::catalogue()),
                          [](const ::testing::TestParamInfo<mdp::ProblemEntry>& param_info) {
                            std::string name = param_info.param.name;
                            for (char& c : name) {
