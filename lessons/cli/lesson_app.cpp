@@ -90,11 +90,12 @@ void Output::heading(const std::string& title, const std::string& subtitle) {
   const char* piece = style_.unicode ? "─" : "-";
   for (int i = 0; i < text::display_width(title); ++i) rule += piece;
   out_ << rule << '\n';
-  // A long subtitle is wrapped; one that fits is printed as written.
-  if (text::display_width(subtitle) > 100) {
-    out_ << wrap_words(subtitle, "");
-  } else if (!subtitle.empty()) {
-    out_ << subtitle << '\n';
+  // Each line of the subtitle that is longer than 100 columns is wrapped; the others are printed
+  // as written.
+  std::istringstream lines(subtitle);
+  std::string line;
+  while (std::getline(lines, line)) {
+    out_ << (text::display_width(line) > 100 ? wrap_words(line, "") : line + '\n');
   }
   out_ << '\n';
 }
@@ -231,12 +232,17 @@ LessonApp::~LessonApp() = default;
 
 void LessonApp::add_real(const std::string& flag, double& value, const std::string& help,
                          double min, double max) {
-  app_->add_option(flag, value, help)->check(real_in(min, max))->type_name("X");
+  CLI::Option* option =
+      app_->add_option(flag, value, help)->check(real_in(min, max))->type_name("X");
+  // A value outside the range (NaN: "the problem's own") is a placeholder, not a default to show.
+  if (!(value >= min && value <= max)) option->default_str("");
 }
 
 void LessonApp::add_count(const std::string& flag, int& value, const std::string& help, int min,
                           int max) {
-  app_->add_option(flag, value, help)->check(integer_in(min, max))->type_name("N");
+  CLI::Option* option =
+      app_->add_option(flag, value, help)->check(integer_in(min, max))->type_name("N");
+  if (value < min || value > max) option->default_str("");  // a placeholder, as in add_real
 }
 
 void LessonApp::add_choice(const std::string& flag, std::string& value, const std::string& help,
