@@ -999,8 +999,7 @@ int run_lesson_mc(int argc, char** argv) {
 
 const rl::cli::Registrar registrar{
     {.name = "lesson-mc",
-     .summary = "Monte Carlo on blackjack: MC values, MC ES, on/off-policy control, importance "
-                "sampling",
+     .summary = "Monte Carlo on blackjack: prediction, MC ES, on/off-policy control, IS",
      .figure = "S&B Ex. 5.1, 5.3, 5.4, Fig 5.1, 5.2, 5.3",
      .run = run_lesson_mc,
      .order = 35}};
