@@ -19,7 +19,7 @@ constexpr std::uint64_t splitmix64(std::uint64_t x) {
 }
 
 // The seed of stream `index` derived from `seed`: splitmix64(splitmix64(seed) + index).
-// Distinct indices give statistically independent mt19937_64 streams.
+// Distinct indices give statistically independent streams.
 constexpr std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t index) {
   return splitmix64(splitmix64(seed) + index);
 }

@@ -29,6 +29,26 @@ TEST(Rng, SplitMix64ReferenceValues) {
   EXPECT_EQ(derive_seed(0xFFFFFFFFFFFFFFFFULL, 3), 0x02e9f42f99dc9983ULL);  // wraps around
 }
 
+// rl::Rng is xoshiro256** with its state filled by four SplitMix64 outputs. Reference values from
+// an independent Python transcription of Vigna's xoshiro256starstar.c and splitmix64.c:
+//   def next(s):
+//       r = rotl(s[1] * 5, 7) * 9;  t = s[1] << 17
+//       s[2] ^= s[0]; s[3] ^= s[1]; s[1] ^= s[2]; s[0] ^= s[3]; s[2] ^= t; s[3] = rotl(s[3], 45)
+//       return r                    (all mod 2^64)
+// The state {1, 2, 3, 4} gives 11520, 0, 1509978240 (the generator's published first outputs);
+// here the seed goes through SplitMix64 first, as the authors recommend.
+TEST(Rng, IsXoshiro256StarStarSeededBySplitMix64) {
+  Rng zero(0);
+  EXPECT_EQ(zero(), 0x99ec5f36cb75f2b4ULL);
+  EXPECT_EQ(zero(), 0xbf6e1f784956452aULL);
+  EXPECT_EQ(zero(), 0x1a5f849d4933e6e0ULL);
+  Rng answer(42);
+  EXPECT_EQ(answer(), 0x15780b2e0c2ec716ULL);
+  EXPECT_EQ(answer(), 0x6104d9866d113a7eULL);
+  EXPECT_EQ(answer(), 0xae17533239e499a1ULL);
+  static_assert(Rng::min() == 0 && Rng::max() == ~std::uint64_t{0});
+}
+
 TEST(Rng, MakeRngSeedsWithDeriveSeed) {
   Rng a = make_rng(42, 7);
   Rng b(derive_seed(42, 7));

@@ -2,6 +2,7 @@
 // catalogue MDP, and the textbook's values of the gambler's problem come out.
 #include <cctype>
 #include <cmath>
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -12,6 +13,11 @@
 #include "tabular/policy_iteration.hpp"
 #include "tabular/q_value_iteration.hpp"
 #include "tabular/value_iteration.hpp"
+
+namespace rl::mdp {
+// Test names and failure messages show the problem's name, not the bytes of the entry.
+void PrintTo(const ProblemEntry& entry, std::ostream* os) { *os << entry.name; }
+}  // namespace rl::mdp
 
 namespace rl::tabular {
 namespace {
