@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -343,12 +344,27 @@ void print_windy(rl::cli::Output& out, const Settings& s) {
              .width = 96,
              .height = 14});
 
-  const Path path = greedy_path(mdp, agent.q(), rl::derive_seed(out.seed(), kWindy + 1), 1000);
+  const std::uint64_t path_seed = rl::derive_seed(out.seed(), kWindy + 1);
+  Path path = greedy_path(mdp, agent.q(), path_seed, 1000);
   print_q(out, mdp, agent.q(), fmt::format("after {} episodes", episodes));
+  // With a constant α the estimates near rarely visited states can still point the greedy
+  // policy into a loop; then SARSA learns on until the greedy path reaches G.
+  int more = 0;
+  const int max_more = 1000;
+  while (!path.reached_terminal && more < max_more) {
+    rl::tabular::run_episode(env, agent, rng, limit);
+    ++more;
+    path = greedy_path(mdp, agent.q(), path_seed, 1000);
+  }
+  if (more > 0) {
+    out.line(fmt::format("  after {} episodes the greedy policy loops; {}", episodes,
+                         path.reached_terminal ? fmt::format("after {} more it reaches G:", more)
+                                               : fmt::format("after {} more it still does", more)));
+  }
   print_blocks(out, {render_path(mdp, path, "the greedy path", out)});
   out.line(fmt::format("  greedy path: {} (the shortest path takes 15 steps)",
                        path_summary(path, 1000)));
-  out.line(fmt::format("  last episode: {} steps, exploring with epsilon = {}", last_steps,
+  out.line(fmt::format("  episode {}: {} steps, exploring with epsilon = {}", episodes, last_steps,
                        number(epsilon)));
   out.notice(
       "the first episode takes thousands of steps: with Q_0 = 0 every -1 makes the tried "
@@ -366,8 +382,10 @@ void print_windy(rl::cli::Output& out, const Settings& s) {
 
 struct CliffRun {
   std::vector<double> rewards;  // sum of rewards of each episode
-  ActionValues q;               // the final Q (kept for run 0 only)
+  Path greedy;                  // the greedy path of the final Q
 };
+
+constexpr int kMaxCliffPath = 200;
 
 template <class Learner, class Options>
 CliffRun cliff_run(const FiniteMdp& mdp, Options options, int episodes, std::uint64_t stream,
@@ -380,7 +398,7 @@ CliffRun cliff_run(const FiniteMdp& mdp, Options options, int episodes, std::uin
   for (int e = 0; e < episodes; ++e) {
     result.rewards.push_back(rl::tabular::run_episode(env, agent, rng).total_reward);
   }
-  if (run == 0) result.q = agent.q();
+  result.greedy = greedy_path(mdp, agent.q(), 1, kMaxCliffPath);
   return result;
 }
 
@@ -432,10 +450,13 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
   table.title = "Sum of rewards per episode (mean over runs)";
   table.row_label_header = "method";
   table.columns = {"episodes 1-" + std::to_string(episodes),
-                   fmt::format("last {}", std::min(100, episodes)), "greedy path (run 1)"};
+                   fmt::format("last {}", std::min(100, episodes)), "greedy path reaches G",
+                   "its steps"};
   table.precision = {1, 1};
+  // Each run's final greedy path. With a constant α the estimates keep moving, so in a few runs
+  // the greedy policy is caught in a loop; the pictures show the most common path among the
+  // runs that reach G.
   std::vector<Path> paths;
-  const int max_path = 200;
   for (const Method& m : methods) {
     const std::vector<CliffRun> results = for_each_run<CliffRun>(runs, s.threads, m.run);
     std::vector<std::vector<double>> rewards;
@@ -443,10 +464,22 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
     const std::vector<double> mean = mean_of(rewards);
     series.push_back({.name = m.name, .y = smooth(mean, 10), .x = {}});
     const std::size_t n = mean.size();
-    paths.push_back(greedy_path(mdp, results.front().q, 1, max_path));
-    table.add_row(m.name, {mean_of_range(mean, 0, n),
-                           mean_of_range(mean, n - std::min<std::size_t>(100, n), n),
-                           path_summary(paths.back(), max_path)});
+    int reached = 0;
+    std::map<std::vector<State>, int> count_of_path;
+    const Path* common = nullptr;
+    for (const CliffRun& r : results) {
+      if (!r.greedy.reached_terminal) continue;
+      ++reached;
+      const int count = ++count_of_path[r.greedy.states];
+      if (common == nullptr || count > count_of_path[common->states]) common = &r.greedy;
+    }
+    paths.push_back(common != nullptr ? *common : results.front().greedy);
+    table.add_row(
+        m.name,
+        {mean_of_range(mean, 0, n), mean_of_range(mean, n - std::min<std::size_t>(100, n), n),
+         fmt::format("in {} of {} runs", reached, runs),
+         common != nullptr ? fmt::format("{} (most common)", common->states.size())
+                           : std::string("-")});
   }
   out.chart(series, {.title = "Figure 6.4: sum of rewards during episode (mean over runs, "
                               "smoothed over 10 episodes)",
@@ -457,8 +490,8 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
                      .y_min = -100.0,
                      .y_max = 0.0});
   out.table(table);
-  print_blocks(out, {render_path(mdp, paths[0], "SARSA's greedy path (run 1)", out),
-                     render_path(mdp, paths[1], "Q-learning's greedy path (run 1)", out)});
+  print_blocks(out, {render_path(mdp, paths[0], "SARSA's most common greedy path", out),
+                     render_path(mdp, paths[1], "Q-learning's most common greedy path", out)});
   out.notice(
       "Q-learning learns the optimal path right along the cliff (13 steps), but it learns the "
       "values of the greedy policy while it behaves epsilon-greedily, so now and then an "

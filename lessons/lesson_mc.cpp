@@ -738,11 +738,12 @@ void print_figure_5_3(rl::cli::Output& out, const Blackjack& bjk, const Settings
                        with_commas(s.is_episodes), speed(games, seconds), threads,
                        threads == 1 ? "" : "s"));
   say.notice(
-      "ordinary IS starts far above the top of the chart: a return is multiplied by ρ = 2^k "
+      "ordinary IS starts with a much larger error: a return is multiplied by ρ = 2^k "
       "when b happened to play like π for its k actions, and by 0 otherwise, so single "
       "estimates are 0 or several times too large. Weighted IS divides by the sum of the "
       "ratios: its first estimate is a plain return from a game that followed π. Both errors "
-      "then fall like 1/n (a straight line on the log scale), weighted IS far lower early on.");
+      "then fall like 1/n (a straight line on the log scale); weighted IS is far lower early "
+      "on, and the two meet once n is in the hundreds.");
   out.pause("Figure 5.3");
 }
 
