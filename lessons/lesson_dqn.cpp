@@ -1,0 +1,514 @@
+// lesson-dqn: deep Q-learning on CartPole-v1 (Mnih et al. 2015; van Hasselt et al. 2016; Wang et
+// al. 2016; Schaul et al. 2016).
+//
+// Sections: training a 4-64-64-2 DQN with a progress bar and greedy checkpoints (100 episodes,
+// ε = 0, every 5,000 steps, stopping at the first average ≥ 475 unless --keep-training); the
+// learning curve; the final greedy evaluation; the overestimation of Q by DQN against Double DQN;
+// with --render a few greedy steps drawn; with --compare DQN / Double DQN / Dueling / PER at equal
+// steps; --save / --load of the trained network.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include "deep/cartpole.hpp"
+#include "deep/dqn.hpp"
+#include "deep/mlp.hpp"
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/progress.hpp"
+#include "lessons/text/table.hpp"
+#include "mdp/errors.hpp"
+#include "mdp/rng.hpp"
+
+namespace {
+
+using rl::Rng;
+using rl::deep::CartPole;
+using rl::deep::Dqn;
+using rl::deep::DqnEvaluation;
+using rl::deep::DqnOptions;
+using rl::deep::DqnTrainingResult;
+
+struct Settings {
+  int steps = 100000;
+  double lr = 5e-4;
+  double gamma = 0.99;
+  int batch = 64;
+  int target_update = 500;
+  bool double_dqn = false;
+  bool dueling = false;
+  bool per = false;
+  int n_step = 1;
+  int eval_every = 5000;
+  int eval_episodes = 100;
+  bool keep_training = false;
+  bool render = false;
+  int render_steps = 60;
+  bool compare = false;
+  int compare_steps = 100000;
+  std::string save;
+  std::string load;
+};
+
+// Random streams of the lesson.
+enum Stream : std::uint64_t { kTrain = 0, kEval = 1000, kFinal = 2000, kRender = 3000 };
+
+std::string number(double x) {
+  return fmt::format("{:g}", x);
+}
+
+// The agent's options from the flags (the defaults are DqnOptions' own, tuned for CartPole).
+DqnOptions agent_options(const Settings& s, long long total_steps, bool quick) {
+  DqnOptions o;
+  o.learning_rate = s.lr;
+  o.gamma = s.gamma;
+  o.batch_size = s.batch;
+  o.target_update_interval = s.target_update;
+  o.double_dqn = s.double_dqn;
+  o.dueling = s.dueling;
+  o.prioritized = s.per;
+  o.n_step = s.n_step;
+  o.total_steps = total_steps;
+  o.learning_starts = std::max(quick ? 100 : 1000, s.batch);
+  o.buffer_size = std::max(o.buffer_size, s.batch);
+  return o;
+}
+
+std::string variant_name(const DqnOptions& o) {
+  std::string name = o.double_dqn ? "Double DQN" : "DQN";
+  if (o.dueling) name += " + dueling";
+  if (o.prioritized) name += " + PER";
+  if (o.n_step > 1) name += fmt::format(" + {}-step", o.n_step);
+  return name;
+}
+
+// Mean of the last `width` values up to each point (shorter at the start).
+std::vector<double> moving_average(const std::vector<double>& y, int width) {
+  std::vector<double> out(y.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    sum += y[i];
+    if (i >= static_cast<std::size_t>(width)) sum -= y[i - static_cast<std::size_t>(width)];
+    out[i] =
+        sum / static_cast<double>(std::min<std::size_t>(i + 1, static_cast<std::size_t>(width)));
+  }
+  return out;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Run {
+  DqnTrainingResult result;
+  double seconds = 0.0;
+};
+
+// Trains `agent` on CartPole with greedy checkpoints; a progress bar on a TTY unless quiet.
+Run train(rl::cli::Output& out, Dqn& agent, Rng& rng, long long steps, int eval_every,
+          int eval_episodes, double stop_at, const std::string& label, bool bar) {
+  CartPole env;
+  CartPole eval_env;
+  rl::text::ProgressBar progress(label, steps, bar && !out.quick(), out.style().unicode);
+  Run run;
+  const auto t0 = std::chrono::steady_clock::now();
+  // With --trace, one line per update.
+  auto on_step = [&](const rl::deep::DqnStepInfo& i) {
+    if (i.step % 100 == 0) progress.advance(100);
+    const rl::deep::DqnUpdate& u = *i.update;
+    if (out.trace() && u.trained) {
+      out.line(
+          fmt::format("  step {:>6}  a {}  r {:g}  loss {:.5f}  mean Q {:7.3f}  mean y {:7.3f}"
+                      "  |grad| {:.4f}  epsilon {:.3f}{}",
+                      i.step, i.action, i.reward, u.loss, u.mean_q, u.mean_target, u.grad_norm,
+                      u.epsilon, u.target_updated ? "  target <- online" : ""));
+    }
+  };
+  const rl::deep::DqnTrainingOptions options{.steps = steps,
+                                             .eval_every = eval_every,
+                                             .eval_episodes = eval_episodes,
+                                             .eval_seed = rl::derive_seed(out.seed(), kEval),
+                                             .stop_at_return = stop_at};
+  run.result = rl::deep::train_dqn(agent, env, eval_env, rng, options,
+                                   {.on_step = on_step, .on_episode = {}, .on_evaluation = {}});
+  run.seconds = seconds_since(t0);
+  progress.finish();
+  return run;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Training, learning curve, final evaluation
+
+void print_checkpoints(rl::cli::Output& out, const DqnTrainingResult& r, const Dqn& agent,
+                       int eval_episodes) {
+  rl::text::Table t;
+  t.title = fmt::format("Greedy checkpoints ({} episodes, epsilon = 0)", eval_episodes);
+  t.columns = {"step", "epsilon", "mean return", "min", "max", "max Q(s0)", "disc. return"};
+  t.precision = {0, 3, 1, 0, 0, 1, 1};
+  for (const DqnEvaluation& e : r.evaluations) {
+    t.add_row({static_cast<double>(e.step), agent.epsilon_at(e.step), e.mean_return, e.min_return,
+               e.max_return, e.mean_start_q, e.mean_discounted_return});
+  }
+  out.table(t);
+}
+
+void print_learning_curve(rl::cli::Output& out, const DqnTrainingResult& r) {
+  std::vector<double> x;
+  for (const long long end : r.episode_ends) x.push_back(static_cast<double>(end));
+  std::vector<double> eval_x;
+  std::vector<double> eval_y;
+  for (const DqnEvaluation& e : r.evaluations) {
+    eval_x.push_back(static_cast<double>(e.step));
+    eval_y.push_back(e.mean_return);
+  }
+  out.chart({{.name = "episode return", .y = r.episode_returns, .x = x},
+             {.name = "moving average (20)", .y = moving_average(r.episode_returns, 20), .x = x},
+             {.name = "greedy checkpoint", .y = eval_y, .x = eval_x}},
+            {.title = "Learning curve: return of each training episode (epsilon-greedy)",
+             .x_label = "steps",
+             .y_label = "return",
+             .width = 96,
+             .height = 14,
+             .y_min = 0.0,
+             .y_max = 500.0});
+}
+
+void print_final(rl::cli::Output& out, const Dqn& agent, int episodes) {
+  CartPole env;
+  Rng rng = rl::make_rng(out.seed(), kFinal);
+  const DqnEvaluation e = rl::deep::evaluate_greedy(agent, env, episodes, rng);
+  int full = 0;
+  for (const double g : e.returns) full += g >= 500.0 ? 1 : 0;
+  out.line(
+      fmt::format("  final greedy evaluation, {} new episodes (epsilon = 0): mean {:.1f}, "
+                  "min {:.0f}, max {:.0f}",
+                  episodes, e.mean_return, e.min_return, e.max_return));
+  out.line(
+      fmt::format("  {} of {} episodes reach the 500-step time limit; solved means a mean "
+                  "of at least 475",
+                  full, episodes));
+  out.line();
+}
+
+// ---------------------------------------------------------------------------------------------
+// --render: a few greedy steps
+
+void print_render(rl::cli::Output& out, const Dqn& agent, int steps) {
+  CartPole env;
+  Rng rng = rl::make_rng(out.seed(), kRender);
+  std::span<const double> obs = env.reset(rng);
+  const bool ascii = !out.style().unicode;
+  // On a terminal the frames replace each other; otherwise (a file, a pipe) every 10th frame is
+  // printed below the previous one.
+  const bool animate = isatty(STDOUT_FILENO) == 1 && !out.quick();
+  out.heading("A few greedy steps",
+              fmt::format("{} steps of the greedy policy from a random start", steps));
+  int lines = 0;
+  for (int t = 0; t <= steps; ++t) {
+    const int a = agent.greedy(obs);
+    const Eigen::VectorXd& q = agent.q_values(obs);
+    const std::string frame =
+        env.render(ascii) + fmt::format("  Q(s, left) = {:.2f}   Q(s, right) = {:.2f}   -> {}\n",
+                                        q(0), q(1), env.action_name(a));
+    if (animate) {
+      if (lines > 0) out.print(fmt::format("\x1b[{}A", lines));
+      out.print(frame);
+      lines = static_cast<int>(std::count(frame.begin(), frame.end(), '\n'));
+      std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    } else if (t % 10 == 0 || t == steps) {
+      out.print(frame);
+      out.line();
+    }
+    if (t == steps) break;
+    const rl::deep::ControlStep s = env.step(a, rng);
+    if (s.terminated || s.truncated) {
+      out.line(fmt::format("  the episode ended after {} steps{}", env.elapsed_steps(),
+                           s.terminated ? " (the pole fell or the cart left the track)" : ""));
+      break;
+    }
+    obs = s.observation;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Overestimation: DQN against Double DQN
+
+void print_overestimation(rl::cli::Output& out, const Settings& s) {
+  const long long steps = out.quick() ? 600 : std::min<long long>(s.steps, 30000);
+  const int every = out.quick() ? 200 : 2000;
+  const int episodes = out.quick() ? 3 : 10;
+  out.heading("Overestimation: DQN against Double DQN - van Hasselt, Guez & Silver 2016, Fig. 3",
+              fmt::format("the same seed, {} steps each; every {} steps, {} greedy episodes: the "
+                          "estimate max_a Q(s0, a)\nagainst the discounted return the greedy "
+                          "policy actually obtains from s0 (gamma = {})",
+                          steps, every, episodes, number(s.gamma)));
+  out.formula("DQN:    y = r + gamma max_a Q(s', a; theta-)");
+  out.formula("Double: y = r + gamma Q(s', argmax_a Q(s', a; theta); theta-)");
+  std::vector<rl::text::Series> series;
+  rl::text::Table t;
+  t.title = "Mean over checkpoints after the first third of training";
+  t.columns = {"max Q(s0)", "disc. return", "Q - return"};
+  t.precision = {1, 1, 1};
+  std::vector<std::pair<double, double>> means;  // (max Q(s0), return) of each learner
+  for (const bool double_dqn : {false, true}) {
+    Settings v = s;
+    v.double_dqn = double_dqn;
+    v.dueling = false;
+    v.per = false;
+    Rng rng = rl::make_rng(out.seed(), kTrain);
+    Dqn agent(agent_options(v, steps, out.quick()), rng);
+    const std::string name = double_dqn ? "Double DQN" : "DQN";
+    const Run run = train(out, agent, rng, steps, every, episodes,
+                          std::numeric_limits<double>::infinity(), name, true);
+    std::vector<double> x, q, g;
+    double sum_q = 0.0, sum_g = 0.0;
+    int count = 0;
+    for (const DqnEvaluation& e : run.result.evaluations) {
+      x.push_back(static_cast<double>(e.step));
+      q.push_back(e.mean_start_q);
+      g.push_back(e.mean_discounted_return);
+      if (3 * e.step >= steps) {
+        sum_q += e.mean_start_q;
+        sum_g += e.mean_discounted_return;
+        ++count;
+      }
+    }
+    series.push_back({.name = name + " max Q(s0)", .y = q, .x = x});
+    series.push_back({.name = name + " return", .y = g, .x = x});
+    if (count > 0) {
+      t.add_row(name, {sum_q / count, sum_g / count, (sum_q - sum_g) / count});
+      means.emplace_back(sum_q / count, sum_g / count);
+    }
+  }
+  const double horizon = 1.0 / (1.0 - std::min(s.gamma, 0.999999));
+  out.chart(series, {.title = "Estimated value of the start state against the return obtained",
+                     .x_label = "steps",
+                     .y_label = "value",
+                     .width = 96,
+                     .height = 16});
+  t.row_label_header = "learner";
+  out.table(t);
+  if (means.size() == 2) {
+    out.line(
+        fmt::format("  DQN minus Double DQN: estimate {:+.1f}, return obtained {:+.1f}, "
+                    "estimate - return {:+.1f}",
+                    means[0].first - means[1].first, means[0].second - means[1].second,
+                    (means[0].first - means[0].second) - (means[1].first - means[1].second)));
+    out.line();
+  }
+  out.notice(fmt::format(
+      "both estimates start near 0 and can only climb towards 1/(1-gamma) = {:.0f} (the value of "
+      "a pole kept up forever) as fast as the target network follows, so early on they lie below "
+      "the return obtained. The bias to look for is in the last column: max over noisy estimates "
+      "is biased upwards (E max >= max E), and DQN's target takes that max over the very values it "
+      "learns, so its estimate tends to sit higher relative to what it obtains. Double DQN picks "
+      "the action with the online network and evaluates it with the target network, which "
+      "removes most of this bias. On CartPole the effect is small and varies with the seed (try "
+      "--seed); on Atari van Hasselt et al. found estimates several times the true values.",
+      horizon));
+}
+
+// ---------------------------------------------------------------------------------------------
+// --compare
+
+void print_compare(rl::cli::Output& out, const Settings& s) {
+  const long long steps = out.quick() ? 600 : s.compare_steps;
+  const int every = out.quick() ? 300 : s.eval_every;
+  const int episodes = out.quick() ? 3 : s.eval_episodes;
+  out.heading(
+      "DQN, Double DQN, Dueling and prioritized replay at equal steps",
+      fmt::format("each trained {} steps from the same seed; greedy checkpoints of {} episodes "
+                  "every {} steps",
+                  steps, episodes, every));
+  rl::text::Table t;
+  t.title = "Comparison (one seed: DQN's results vary a lot between seeds)";
+  t.row_label_header = "learner";
+  t.columns = {"first >= 475", "best checkpoint", "last checkpoint", "final greedy", "seconds"};
+  t.precision = {0, 1, 1, 1, 1};
+  struct Variant {
+    const char* name;
+    bool double_dqn, dueling, per;
+  };
+  for (const Variant v :
+       {Variant{"DQN", false, false, false}, Variant{"Double DQN", true, false, false},
+        Variant{"Dueling DQN", false, true, false}, Variant{"DQN + PER", false, false, true}}) {
+    Settings vs = s;
+    vs.double_dqn = v.double_dqn;
+    vs.dueling = v.dueling;
+    vs.per = v.per;
+    Rng rng = rl::make_rng(out.seed(), kTrain);
+    Dqn agent(agent_options(vs, steps, out.quick()), rng);
+    const Run run = train(out, agent, rng, steps, every, episodes,
+                          std::numeric_limits<double>::infinity(), v.name, true);
+    double best = 0.0;
+    for (const DqnEvaluation& e : run.result.evaluations) best = std::max(best, e.mean_return);
+    const double last =
+        run.result.evaluations.empty() ? 0.0 : run.result.evaluations.back().mean_return;
+    CartPole env;
+    Rng final_rng = rl::make_rng(out.seed(), kFinal);
+    const double final_return =
+        rl::deep::evaluate_greedy(agent, env, out.quick() ? 5 : 100, final_rng).mean_return;
+    const long long first = run.result.first_step_reaching(475.0);
+    t.add_row(v.name, {first > 0 ? rl::text::Cell(static_cast<double>(first))
+                                 : rl::text::Cell(std::string("never")),
+                       best, last, final_return, run.seconds});
+  }
+  out.table(t);
+  out.notice(
+      "all four learn CartPole; which one is fastest changes from seed to seed, because a single "
+      "run of DQN is noisy (try --seed). A policy that scored 500 can also fall back later (the "
+      "last checkpoints): DQN keeps changing its network, which is why one reports the first "
+      "checkpoint that solves the task, or keeps the best network seen. The extensions were "
+      "designed for Atari, where the "
+      "overestimation that Double DQN removes, the state values that the dueling head shares "
+      "between actions, and the rare informative transitions that prioritized replay repeats "
+      "matter far more than on a four-number control problem.");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+int run_lesson_dqn(int argc, char** argv) {
+  rl::cli::LessonApp app("lesson-dqn",
+                         "Deep Q-networks on CartPole-v1: experience replay, a target network, "
+                         "Double DQN, Dueling, prioritized replay");
+  Settings s;
+  app.add_count("--steps", s.steps,
+                "Training steps (stops at the first checkpoint >= 475 unless "
+                "--keep-training)",
+                1, 10'000'000);
+  app.add_real("--lr", s.lr, "Adam learning rate", 1e-7, 1.0);
+  app.add_probability("--gamma", s.gamma, "Discount");
+  app.add_count("--batch", s.batch, "Mini-batch size", 1, 4096);
+  app.add_count("--target-update", s.target_update,
+                "Copy the online network to the target network every N steps", 1, 1'000'000);
+  app.add_flag("--double", s.double_dqn, "Double DQN targets (van Hasselt et al. 2016)");
+  app.add_flag("--dueling", s.dueling, "Dueling head V + A - mean A (Wang et al. 2016)");
+  app.add_flag("--per", s.per, "Prioritized replay, alpha 0.6, beta 0.4 -> 1 (Schaul et al. 2016)");
+  app.add_count("--n-step", s.n_step, "n-step returns", 1, 100);
+  app.add_count("--eval-every", s.eval_every, "Greedy checkpoint every N steps", 1, 10'000'000);
+  app.add_count("--eval-episodes", s.eval_episodes, "Episodes per greedy checkpoint", 1, 10000);
+  app.add_flag("--keep-training", s.keep_training,
+               "Train for all --steps even after a checkpoint reaches 475");
+  app.add_flag("--render", s.render, "Draw a few greedy steps of the trained policy");
+  app.add_count("--render-steps", s.render_steps, "Steps drawn by --render", 1, 500);
+  app.add_flag("--compare", s.compare,
+               "Also train DQN, Double DQN, Dueling and PER for --compare-steps each (longer)");
+  app.add_count("--compare-steps", s.compare_steps, "Training steps of each --compare run", 1,
+                10'000'000);
+  app.add_text("--save", s.save, "Save the trained online network to FILE");
+  app.add_text("--load", s.load, "Load the network from FILE instead of training");
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  rl::cli::Output& out = app.out();
+
+  const long long steps = out.quick() ? 600 : s.steps;
+  const int eval_every = out.quick() ? 200 : s.eval_every;
+  const int eval_episodes = out.quick() ? 5 : s.eval_episodes;
+  DqnOptions options = agent_options(s, steps, out.quick());
+  Rng rng = rl::make_rng(out.seed(), kTrain);
+
+  // A loaded network decides the architecture: one output more than actions is a dueling head.
+  if (!s.load.empty()) {
+    try {
+      const rl::deep::Mlp net = rl::deep::Mlp::load(s.load);
+      options.layer_sizes = net.layer_sizes();
+      options.dueling = net.output_size() == 3;
+      if (options.dueling) options.layer_sizes.back() = 2;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "lesson-dqn: --load: {}\n", e.what());
+      return 2;
+    }
+  }
+  if (!s.save.empty()) {
+    std::ofstream probe(s.save, std::ios::app);  // fail now, not after training
+    if (!probe) {
+      fmt::print(stderr, "lesson-dqn: --save: cannot write to {}\n", s.save);
+      return 2;
+    }
+  }
+  Dqn agent(options, rng);
+
+  const std::string network =
+      options.dueling
+          ? fmt::format("{}-(1+{})",
+                        fmt::join(options.layer_sizes.begin(), options.layer_sizes.end() - 1, "-"),
+                        options.layer_sizes.back())
+          : fmt::format("{}", fmt::join(options.layer_sizes, "-"));
+  out.heading(
+      "Deep Q-network on CartPole-v1 - Mnih et al. 2015 (Nature), Algorithm 1",
+      fmt::format("balance a pole on a cart: observation (x, x', theta, theta'), actions left / "
+                  "right,\n+1 per step, episodes truncated at 500 steps; solved at a greedy "
+                  "average of 475\n{}, network {}, Adam lr {}, gamma {}\nbatch {}, replay {}, "
+                  "target network copied every {} steps,\nepsilon {} -> {} over the first {}% of "
+                  "{} steps, Huber loss, gradients clipped at norm {}",
+                  variant_name(options), network, number(options.learning_rate),
+                  number(options.gamma), options.batch_size, options.buffer_size,
+                  options.target_update_interval, number(options.epsilon_start),
+                  number(options.epsilon_end), number(100 * options.exploration_fraction), steps,
+                  number(options.max_grad_norm)));
+  out.formula(options.double_dqn
+                  ? "y = r + gamma^k (1 - terminated) Q(s', argmax_a Q(s', a; theta); theta-)"
+                  : "y = r + gamma^k (1 - terminated) max_a Q(s', a; theta-)");
+  out.formula(
+      "L(theta) = mean_j w_j huber(Q(s_j, a_j; theta) - y_j)      theta- <- theta every C "
+      "steps");
+
+  if (!s.load.empty()) {
+    agent.load(s.load);
+    out.line(fmt::format("  loaded the network from {} (no training)", s.load));
+    out.line();
+  } else {
+    const double stop_at = s.keep_training ? std::numeric_limits<double>::infinity() : 475.0;
+    const Run run =
+        train(out, agent, rng, steps, eval_every, eval_episodes, stop_at, "training", true);
+    const DqnTrainingResult& r = run.result;
+    print_checkpoints(out, r, agent, eval_episodes);
+    print_learning_curve(out, r);
+    const long long first = r.first_step_reaching(475.0);
+    out.line(
+        fmt::format("  {} steps, {} episodes in {:.1f} s ({:.0f} steps/s including the "
+                    "checkpoints)",
+                    r.steps, r.episodes, run.seconds, r.steps / std::max(run.seconds, 1e-9)));
+    out.line(first > 0 ? fmt::format("  the greedy policy first averaged >= 475 at step {}", first)
+                       : std::string("  no checkpoint averaged >= 475"));
+    out.line();
+    if (!s.save.empty()) {
+      agent.save(s.save);
+      out.line(fmt::format("  saved the online network to {}", s.save));
+      out.line();
+    }
+  }
+  print_final(out, agent, out.quick() ? 5 : 100);
+  out.notice(
+      "at first the agent acts at random (epsilon = 1) and episodes last about 20 steps; as "
+      "epsilon falls and Q improves they get longer. The greedy checkpoints jump around even late "
+      "in training: the network keeps changing, and a small change in Q can flip the action in "
+      "states the policy rarely visits. Only terminated stops the bootstrap: an episode cut at "
+      "500 steps is truncated, and its last state is still worth about 1/(1-gamma).");
+  if (s.render) print_render(out, agent, out.quick() ? 5 : s.render_steps);
+  out.pause("training");
+  if (s.load.empty()) print_overestimation(out, s);
+  if (s.compare) print_compare(out, s);
+  return 0;
+}
+
+const rl::cli::Registrar registrar{
+    {.name = "lesson-dqn",
+     .summary = "Deep Q-networks on CartPole: replay, target network, Double, Dueling, PER",
+     .figure = "Mnih 2015; van Hasselt 2016 Fig 3",
+     .run = run_lesson_dqn,
+     .order = 55}};
+
+}  // namespace

@@ -1,0 +1,508 @@
+// lesson-fa: from tables to function approximation (Sutton & Barto chapter 10).
+//
+// Sections: episodic semi-gradient SARSA with tile coding on Mountain Car (Example 10.1): the
+// cost-to-go surface -max_a q(s,a,w) after 1, 12, 104, 1000 and 9000 episodes of one run
+// (Figure 10.1); steps per episode for alpha = 0.1/8, 0.2/8, 0.5/8, averaged over runs
+// (Figure 10.2); and one greedy episode of the learned policy, drawn on the hill.
+//
+// The averaged curves run on --threads threads. Run r of curve c draws from its own stream
+// derive_seed(derive_seed(seed, c), r), so the numbers do not depend on the thread count.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "deep/mountain_car.hpp"
+#include "deep/semi_gradient_sarsa.hpp"
+#include "deep/tile_coding.hpp"
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/grid.hpp"
+#include "lessons/text/style.hpp"
+#include "lessons/text/table.hpp"
+#include "mdp/errors.hpp"
+#include "mdp/rng.hpp"
+#include "tabular/thread_team.hpp"
+
+namespace {
+
+using rl::Rng;
+using rl::deep::MountainCar;
+using rl::deep::SemiGradientSarsa;
+using rl::deep::TileCoder;
+
+// Episodes without a time limit (the book's) still stop here, so a stuck policy cannot hang.
+constexpr int kBookLimit = 100000;
+
+struct Settings {
+  int episodes = 0;      // Figure 10.2 episodes; 0: 500 (100 with --quick)
+  int runs = 0;          // Figure 10.2 runs; 0: 10 (2 with --quick)
+  double alpha = 0.5;    // Figure 10.1 and the demo, per update (0.5/8 a weight with 8 tilings)
+  double epsilon = 0.0;  // the book's: optimistic zero values explore
+  int tilings = 8;
+  int tiles = 8;
+  std::string offsets = "asymmetric";
+  int time_limit = 0;  // 0: none (the book's); 200 is MountainCar-v0
+  std::string snapshots = "1,12,104,1000,9000";
+  int threads = 2;
+};
+
+// Curves, numbered for their random streams.
+enum Curve : std::uint64_t { kSurface = 1, kAlphaCurves = 10, kDemo = 40 };
+
+std::string number(double x) {
+  return fmt::format("{:g}", x);
+}
+
+MountainCar make_env(const Settings& s) {
+  return MountainCar({.time_limit = s.time_limit > 0 ? s.time_limit : kBookLimit});
+}
+
+TileCoder make_coder(const Settings& s) {
+  const MountainCar env;
+  return TileCoder({env.observation_low(0), env.observation_low(1)},
+                   {env.observation_high(0), env.observation_high(1)},
+                   {.num_tilings = s.tilings,
+                    .tiles_per_dimension = s.tiles,
+                    .offsets = s.offsets == "uniform" ? rl::deep::TileOffsets::Uniform
+                                                      : rl::deep::TileOffsets::Asymmetric});
+}
+
+SemiGradientSarsa make_agent(const Settings& s, double alpha) {
+  return SemiGradientSarsa(make_coder(s), 3, {.alpha = alpha, .epsilon = s.epsilon});
+}
+
+// "1,12,104" -> {1, 12, 104}: increasing positive counts.
+std::vector<int> parse_snapshots(const std::string& text) {
+  std::vector<int> counts;
+  std::stringstream in(text);
+  std::string piece;
+  while (std::getline(in, piece, ',')) {
+    std::size_t used = 0;
+    int n = 0;
+    try {
+      n = std::stoi(piece, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != piece.size() || piece.empty() || n < 1 || n > 1000000 ||
+        (!counts.empty() && n <= counts.back())) {
+      throw rl::InvalidOption("--snapshots " + text +
+                              ": need increasing episode counts in [1, 1000000], e.g. 1,12,104");
+    }
+    counts.push_back(n);
+  }
+  if (counts.empty()) throw rl::InvalidOption("--snapshots: need at least one episode count");
+  return counts;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The cost-to-go surface -max_a q(x, v, w) on a grid of cell centres.
+
+constexpr int kGridCols = 20;   // positions
+constexpr int kGridRows = 14;   // velocities, the fastest positive at the top
+constexpr int kShadeCols = 16;  // the overview maps: five side by side fit 100 columns
+constexpr int kShadeRows = 10;
+
+struct Surface {
+  int rows = 0;
+  int cols = 0;
+  std::vector<double> cost;  // row-major, row 0 = highest velocity
+};
+
+Surface cost_to_go(const SemiGradientSarsa& agent, int rows, int cols) {
+  const MountainCar env;
+  Surface out{rows, cols, {}};
+  const double x_lo = env.observation_low(0), x_hi = env.observation_high(0);
+  const double v_lo = env.observation_low(1), v_hi = env.observation_high(1);
+  for (int r = 0; r < rows; ++r) {
+    const double v = v_hi - (r + 0.5) * (v_hi - v_lo) / rows;
+    for (int c = 0; c < cols; ++c) {
+      const double x = x_lo + (c + 0.5) * (x_hi - x_lo) / cols;
+      const double s[2] = {x, v};
+      out.cost.push_back(-agent.max_value(s));
+    }
+  }
+  return out;
+}
+
+// A shade map: darker = costlier, scaled between the map's own smallest and largest cost.
+std::string shade_map(const Surface& surface, const std::string& title,
+                      const rl::text::Style& style) {
+  static const char* const kUnicode[] = {" ", "░", "▒", "▓", "█"};
+  static const char* const kAscii[] = {" ", ".", ":", "-", "=", "+", "*", "#", "%", "@"};
+  const int levels = style.unicode ? 5 : 10;
+  const auto [lo_it, hi_it] = std::minmax_element(surface.cost.begin(), surface.cost.end());
+  const double lo = *lo_it, hi = *hi_it;
+  std::string out = title + "\n";
+  const std::string side = style.unicode ? "│" : "|";
+  const std::string top = rl::text::repeat(style.unicode ? "─" : "-", surface.cols);
+  out += (style.unicode ? "┌" : "+") + top + (style.unicode ? "┐" : "+") + "\n";
+  for (int r = 0; r < surface.rows; ++r) {
+    out += side;
+    for (int c = 0; c < surface.cols; ++c) {
+      const double v = surface.cost[static_cast<std::size_t>(r * surface.cols + c)];
+      int k = hi > lo ? static_cast<int>((v - lo) / (hi - lo) * levels) : 0;
+      k = std::clamp(k, 0, levels - 1);
+      out += style.unicode ? kUnicode[k] : kAscii[k];
+    }
+    out += side + "\n";
+  }
+  out += (style.unicode ? "└" : "+") + top + (style.unicode ? "┘" : "+") + "\n";
+  out += "cost " + rl::text::format_number(lo, 0) + " to " + rl::text::format_number(hi, 0);
+  return out;
+}
+
+// The numbers: one 4-column cell per grid point, velocity labels on the left, positions below.
+std::string value_grid(const Surface& surface, const std::string& title,
+                       const rl::text::Style& style) {
+  const MountainCar env;
+  const double v_lo = env.observation_low(1), v_hi = env.observation_high(1);
+  const double x_lo = env.observation_low(0), x_hi = env.observation_high(0);
+  const auto [lo_it, hi_it] = std::minmax_element(surface.cost.begin(), surface.cost.end());
+  const double lo = *lo_it, hi = *hi_it;
+  std::string out = rl::text::styled_text(title, style) + "\n";
+  out += "velocity\n";
+  for (int r = 0; r < surface.rows; ++r) {
+    const double v = v_hi - (r + 0.5) * (v_hi - v_lo) / surface.rows;
+    out += fmt::format("{:+.4f} {}", v, style.unicode ? "│" : "|");
+    for (int c = 0; c < surface.cols; ++c) {
+      const double cost = surface.cost[static_cast<std::size_t>(r * surface.cols + c)];
+      std::string cell = rl::text::pad_left(rl::text::format_number(cost, 0), 4);
+      if (style.color && hi > lo) {
+        // Greyscale heat: dark for cheap (near the goal), bright for costly.
+        const int grey = 232 + static_cast<int>((cost - lo) / (hi - lo) * 23.0);
+        cell = rl::text::paint(cell, fmt::format("48;5;{};38;5;{}", grey, grey > 245 ? 16 : 255),
+                               style);
+      }
+      out += cell;
+    }
+    out += "\n";
+  }
+  out += "        " + std::string(style.unicode ? "└" : "+") +
+         rl::text::repeat(style.unicode ? "─" : "-", 4 * surface.cols) + "\n";
+  // Position labels at the first, middle and last cell centres.
+  const double dx = (x_hi - x_lo) / surface.cols;
+  std::string labels(static_cast<std::size_t>(9 + 4 * surface.cols), ' ');
+  auto place = [&](int c, const std::string& text) {
+    const std::size_t at = static_cast<std::size_t>(9 + 4 * c + 4) - text.size();
+    labels.replace(at, text.size(), text);
+  };
+  place(0, fmt::format("{:.2f}", x_lo + 0.5 * dx));
+  place(surface.cols / 2, fmt::format("{:.2f}", x_lo + (surface.cols / 2 + 0.5) * dx));
+  place(surface.cols - 1, fmt::format("{:.2f}", x_lo + (surface.cols - 0.5) * dx));
+  while (!labels.empty() && labels.back() == ' ') labels.pop_back();
+  out += labels + "  position";
+  return out;
+}
+
+std::string surface_csv(const Surface& surface) {
+  const MountainCar env;
+  const double v_lo = env.observation_low(1), v_hi = env.observation_high(1);
+  const double x_lo = env.observation_low(0), x_hi = env.observation_high(0);
+  std::string csv = "velocity,position,cost_to_go\n";
+  for (int r = 0; r < surface.rows; ++r) {
+    const double v = v_hi - (r + 0.5) * (v_hi - v_lo) / surface.rows;
+    for (int c = 0; c < surface.cols; ++c) {
+      const double x = x_lo + (c + 0.5) * (x_hi - x_lo) / surface.cols;
+      csv +=
+          fmt::format("{},{},{}\n", v, x,
+                      surface.cost[static_cast<std::size_t>(r * surface.cols + c)] + 0.0);  // no -0
+    }
+  }
+  return csv;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 10.1: one run, the surface after each snapshot count.
+
+std::string trace_line(int episode, int t, const rl::deep::SemiGradientUpdate& u,
+                       const MountainCar& env) {
+  std::string target = u.terminal ? fmt::format("{:.0f}", u.reward)
+                                  : fmt::format("{:.0f} + {:g}*q(S',{})", u.reward, u.discount,
+                                                env.action_name(u.next_action));
+  return fmt::format("  ep {} t {:>3}  q(S,{}) {:+.3f} -> {:+.3f}   target = {} = {:+.3f}", episode,
+                     t, env.action_name(u.action), u.old_value, u.new_value, target, u.target);
+}
+
+SemiGradientSarsa print_surfaces(rl::cli::Output& out, const Settings& s,
+                                 const std::vector<int>& counts, double alpha) {
+  out.heading(
+      "Mountain Car with tile coding - Sutton & Barto, Example 10.1 / Figure 10.1",
+      fmt::format("MountainCar-v0 dynamics: x in [-1.2, 0.6], v in [-0.07, 0.07], -1 per step\n"
+                  "{}; {} tilings of {}x{} tiles ({} offsets)\n"
+                  "alpha = {}/{} per weight, epsilon = {}, q_0 = 0 (optimistic), one run",
+                  s.time_limit > 0 ? fmt::format("episodes cut at {} steps", s.time_limit)
+                                   : std::string("no time limit (the book's)"),
+                  s.tilings, s.tiles, s.tiles, s.offsets, number(alpha), s.tilings,
+                  number(s.epsilon)));
+  out.formula("w <- w + alpha [ R + gamma q(S',A',w) - q(S,A,w) ] grad q(S,A,w)      (10.1)");
+  out.formula("q(s,a,w) = sum of w[i,a] over the active tile i of each tiling, so grad q = x(s,a)");
+  out.line();
+
+  MountainCar env = make_env(s);
+  SemiGradientSarsa agent = make_agent(s, alpha);
+  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kSurface));
+  std::vector<Surface> surfaces;   // the numbers
+  std::vector<Surface> overviews;  // the shade maps
+  std::vector<int> lengths;
+  int next = 0;
+  for (int e = 1; e <= counts.back(); ++e) {
+    rl::deep::SarsaEpisode episode;
+    if (out.trace() && e == 1) {
+      int t = 0;
+      episode = rl::deep::run_sarsa_episode(env, agent, rng, [&](const auto& u) {
+        if (++t <= 20) out.line(trace_line(e, t, u, env));
+      });
+      out.line(fmt::format("  ... (the first 20 updates) episode 1 took {} steps", episode.steps));
+    } else {
+      episode = rl::deep::run_sarsa_episode(env, agent, rng);
+    }
+    if (e == counts[static_cast<std::size_t>(next)]) {
+      surfaces.push_back(cost_to_go(agent, kGridRows, kGridCols));
+      overviews.push_back(cost_to_go(agent, kShadeRows, kShadeCols));
+      lengths.push_back(episode.steps);
+      ++next;
+      if (out.options().step) {
+        out.line(fmt::format("episode {}: {} steps", e, episode.steps));
+        out.pause(fmt::format("episode {}", e));
+      }
+    }
+  }
+  // An overview like the book's row of surfaces: small shade maps side by side.
+  for (std::size_t i = 0; i < overviews.size(); i += 5) {
+    std::vector<std::string> blocks;
+    for (std::size_t j = i; j < std::min(overviews.size(), i + 5); ++j) {
+      blocks.push_back(shade_map(overviews[j], fmt::format("episode {}", counts[j]), out.style()));
+    }
+    out.print(rl::text::side_by_side(blocks, 2) + "\n\n");
+  }
+  out.line("  (position across, velocity down from +0.07 to -0.07; darker = costlier)");
+  out.line();
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    const std::string title =
+        fmt::format("Cost-to-go -max_a q(x, v) after {} episode{} (episode {} took {} steps)",
+                    counts[i], counts[i] == 1 ? "" : "s", counts[i], lengths[i]);
+    out.print(value_grid(surfaces[i], title, out.style()) + "\n\n");
+    out.csv(fmt::format("Figure 10.1 cost-to-go after {} episodes", counts[i]),
+            surface_csv(surfaces[i]));
+  }
+  out.notice(
+      "after one episode the surface is nearly flat except along the path the car took: "
+      "q_0 = 0 is optimistic (every true value is negative), so each visited tile becomes "
+      "costlier and the greedy policy goes somewhere new; it explores with epsilon = 0. With "
+      "more episodes a spiral appears: the cost is highest at the bottom of the valley at rest "
+      "and falls towards the goal (high x, v > 0) along the band of states that swing back and "
+      "forth with growing energy; corners never visited keep cost 0. Tile coding generalizes: "
+      "one update changes the value of every state that shares a tile with S.");
+  return agent;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 10.2: steps per episode for three step sizes.
+
+std::vector<double> steps_per_episode(const Settings& s, double alpha, int episodes,
+                                      std::uint64_t stream, int run) {
+  MountainCar env = make_env(s);
+  SemiGradientSarsa agent = make_agent(s, alpha);
+  Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(run)));
+  std::vector<double> steps;
+  steps.reserve(static_cast<std::size_t>(episodes));
+  for (int e = 0; e < episodes; ++e)
+    steps.push_back(rl::deep::run_sarsa_episode(env, agent, rng).steps);
+  return steps;
+}
+
+void print_alpha_curves(rl::cli::Output& out, const Settings& s, double extra_alpha) {
+  const int episodes = s.episodes > 0 ? s.episodes : (out.quick() ? 100 : 500);
+  const int runs = s.runs > 0 ? s.runs : (out.quick() ? 2 : 10);
+  std::vector<double> alphas = {0.1, 0.2, 0.5};
+  if (std::find(alphas.begin(), alphas.end(), extra_alpha) == alphas.end()) {
+    alphas.push_back(extra_alpha);
+  }
+  out.heading("Step sizes - Sutton & Barto, Figure 10.2",
+              fmt::format("steps per episode, mean over {} runs of {} episodes (the book: 100 "
+                          "runs); {} tilings, epsilon = {}",
+                          runs, episodes, s.tilings, number(s.epsilon)));
+  std::vector<std::vector<double>> means;
+  for (std::size_t k = 0; k < alphas.size(); ++k) {
+    const std::uint64_t stream = rl::derive_seed(out.seed(), kAlphaCurves + k);
+    std::vector<std::vector<double>> per_run(static_cast<std::size_t>(runs));
+    rl::tabular::ThreadTeam team(std::max(1, std::min(s.threads, runs)));
+    const int parts = team.size();
+    team.run([&](int part) {
+      for (int r = part; r < runs; r += parts) {
+        per_run[static_cast<std::size_t>(r)] = steps_per_episode(s, alphas[k], episodes, stream, r);
+      }
+    });
+    std::vector<double> mean(static_cast<std::size_t>(episodes), 0.0);
+    for (const std::vector<double>& run : per_run) {
+      for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += run[i] / runs;
+    }
+    means.push_back(std::move(mean));
+  }
+  std::vector<rl::text::Series> series;
+  for (std::size_t k = 0; k < alphas.size(); ++k) {
+    series.push_back(
+        {.name = fmt::format("alpha={}/{}", number(alphas[k]), s.tilings), .y = means[k], .x = {}});
+  }
+  out.chart(series, {.title = "Figure 10.2: Mountain Car steps per episode (mean over runs)",
+                     .x_label = "episode",
+                     .y_label = "steps",
+                     .width = 96,
+                     .height = 16,
+                     .y_min = 100.0,
+                     .y_max = 500.0});
+  out.line("  (y from 100 to 500 steps; the first episodes are longer, see the table)");
+  out.line();
+  rl::text::Table table;
+  table.title = "Figure 10.2 summary: mean steps per episode";
+  table.columns = {"episode 1", "episodes 1-50", fmt::format("last {}", std::min(100, episodes)),
+                   "solved (< 200)?"};
+  table.row_label_header = "alpha";
+  table.precision = {0, 1, 1};
+  std::vector<double> lasts;  // mean steps over the last 100 episodes, per alpha
+  for (std::size_t k = 0; k < alphas.size(); ++k) {
+    const std::vector<double>& m = means[k];
+    const std::size_t head = std::min<std::size_t>(50, m.size());
+    const std::size_t tail = std::min<std::size_t>(100, m.size());
+    double first50 = 0.0, last = 0.0;
+    for (std::size_t i = 0; i < head; ++i) first50 += m[i] / static_cast<double>(head);
+    for (std::size_t i = m.size() - tail; i < m.size(); ++i)
+      last += m[i] / static_cast<double>(tail);
+    lasts.push_back(last);
+    table.add_row(fmt::format("{}/{}", number(alphas[k]), s.tilings),
+                  {m.front(), first50, last, std::string(last < 200.0 ? "yes" : "no")});
+  }
+  out.table(table);
+  std::string solved;
+  for (std::size_t k = 0; k < alphas.size(); ++k) {
+    if (lasts[k] < 200.0) solved += (solved.empty() ? "" : ", ") + number(alphas[k]) + "/8";
+  }
+  out.notice(fmt::format(
+      "the larger step sizes learn faster here: alpha = 0.5/8 ends near {:.0f} steps per "
+      "episode, 0.1/8 near {:.0f}. Each update moves q(S,A) by alpha times the TD error, spread "
+      "over the {} active tiles; much larger steps (try --alpha 1) make the values jump. The "
+      "issue's target, fewer than 200 steps per episode on average within 500 episodes, is met "
+      "over the last {} episodes by: {}.",
+      lasts[2], lasts[0], s.tilings, std::min(100, episodes), solved.empty() ? "none" : solved));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The learned greedy policy on the hill.
+
+void print_greedy_episode(rl::cli::Output& out, const Settings& s, const SemiGradientSarsa& agent) {
+  out.heading("The learned greedy policy",
+              "one episode from a usual start, acting greedily on q (epsilon = 0)");
+  MountainCar env({.time_limit = s.time_limit > 0 ? s.time_limit : 1000});
+  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kDemo));
+  const bool ascii = !out.style().unicode;
+  std::vector<double> positions;
+  std::vector<double> velocities;
+  std::vector<int> actions;
+  const std::span<const double> start = env.reset(rng);
+  positions.push_back(start[0]);
+  velocities.push_back(start[1]);
+  const std::string first_frame = env.render(ascii);
+  std::string turn_frame;
+  rl::deep::ControlStep step;
+  do {
+    const int a = agent.greedy_action(env.observation(), rng);
+    step = env.step(a, rng);
+    actions.push_back(a);
+    positions.push_back(step.observation[0]);
+    velocities.push_back(step.observation[1]);
+    // The first turning point (the velocity changes sign): the end of the first swing.
+    const std::size_t n = velocities.size();
+    if (turn_frame.empty() && n >= 3 && velocities[n - 2] * velocities[n - 1] < 0.0) {
+      turn_frame = env.render(ascii);
+    }
+  } while (!step.terminated && !step.truncated);
+  const int steps = env.elapsed_steps();
+
+  out.print(first_frame + "\n");
+  if (!turn_frame.empty()) out.print(turn_frame + "\n");
+  out.print(env.render(ascii) + "\n");
+
+  // Every turning point: where the car stops and rolls back.
+  rl::text::Table turns;
+  turns.title = "Turning points of the greedy episode (the velocity changes sign)";
+  turns.columns = {"step", "position", "velocity", "height", "action"};
+  turns.precision = {0, 3, 4, 3};
+  for (std::size_t t = 1; t + 1 < velocities.size(); ++t) {
+    if (velocities[t] * velocities[t + 1] < 0.0) {
+      turns.add_row({static_cast<double>(t + 1), positions[t + 1], velocities[t + 1],
+                     MountainCar::height(positions[t + 1]), env.action_name(actions[t])});
+    }
+  }
+  out.table(turns);
+  // The position over time, at most 80 samples.
+  std::vector<double> sampled;
+  const std::size_t stride = (positions.size() + 79) / 80;
+  for (std::size_t t = 0; t < positions.size(); t += stride) sampled.push_back(positions[t]);
+  out.line(fmt::format("position over time: {}", rl::text::sparkline(sampled, out.style())));
+  out.line(fmt::format("{} after {} steps, from x = {:.3f}",
+                       step.terminated ? "reached the goal" : "did not reach the goal", steps,
+                       positions.front()));
+  out.line();
+  out.notice(fmt::format(
+      "the engine is too weak to climb the right hill directly, so the greedy policy rocks the "
+      "car: it turns back {} time(s) here, each swing higher than the last, until gravity and "
+      "the engine together carry it over the top. Nothing in the algorithm knows about energy: "
+      "the policy is only argmax_a q(s,a,w), learned from -1 per step.",
+      turns.rows.size()));
+}
+
+int run_lesson_fa(int argc, char** argv) {
+  rl::cli::LessonApp app("lesson-fa",
+                         "Function approximation: semi-gradient SARSA with tile coding on "
+                         "Mountain Car (S&B Fig 10.1, 10.2)");
+  Settings s;
+  app.add_count("--episodes", s.episodes,
+                "Episodes per run of Figure 10.2 (default 500; 100 with --quick)", 1, 1000000);
+  app.add_count("--runs", s.runs, "Runs of Figure 10.2 (default 10, 2 with --quick; the book: 100)",
+                1, 100000);
+  app.add_real("--alpha", s.alpha, "Step size of Fig 10.1 (0.5 = 0.5/8 a weight), also in Fig 10.2",
+               1e-6, 1.0);
+  app.add_probability("--epsilon", s.epsilon, "Exploration (default 0, as in the book)");
+  app.add_count("--tilings", s.tilings, "Number of tilings", 1, TileCoder::kMaxTilings);
+  app.add_count("--tiles", s.tiles, "Tiles per dimension of each tiling", 1, 100);
+  app.add_choice("--offsets", s.offsets, "Tiling offsets", {"asymmetric", "uniform"});
+  app.add_count("--time-limit", s.time_limit,
+                "Cut episodes at N steps (0: never, as the book; 200: MountainCar-v0)", 0, 1000000);
+  app.add_text("--snapshots", s.snapshots,
+               "Episode counts of the Figure 10.1 surfaces (1,12,104 with --quick)");
+  app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  rl::cli::Output& out = app.out();
+  std::vector<int> counts = parse_snapshots(s.snapshots);
+  if (out.quick() && s.snapshots == Settings{}.snapshots) counts = {1, 12, 104};
+  const double alpha = s.alpha;
+
+  out.heading("Function approximation (Sutton & Barto, chapter 10)",
+              fmt::format("From tables to features: q(s,a) = w^T x(s,a), learned by "
+                          "semi-gradient SARSA, with tile coding\nturning the continuous "
+                          "Mountain Car state into {} active features out of {} per action",
+                          s.tilings, make_coder(s).num_features()));
+  const SemiGradientSarsa agent = print_surfaces(out, s, counts, alpha);
+  out.pause("Figure 10.1");
+  print_alpha_curves(out, s, alpha);
+  out.pause("Figure 10.2");
+  print_greedy_episode(out, s, agent);
+  return 0;
+}
+
+const rl::cli::Registrar registrar{
+    {.name = "lesson-fa",
+     .summary = "Function approximation: tile-coding semi-gradient SARSA on Mountain Car",
+     .figure = "S&B Fig 10.1, 10.2",
+     .run = run_lesson_fa,
+     .order = 50}};
+
+}  // namespace

@@ -1,0 +1,92 @@
+// At a fixed batch size, a training update (forward, loss, backward, clipping, Adam) and a
+// predict() with a PredictBuffer allocate nothing.
+//
+// How: this file defines malloc for the test binary (ELF symbol interposition on glibc), counting
+// calls while a flag is set and forwarding every call to glibc's __libc_malloc; Eigen allocates
+// only through malloc. Under AddressSanitizer, which owns malloc itself, the test is skipped.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstddef>
+
+#include "deep/losses.hpp"
+#include "deep/mlp.hpp"
+#include "deep/optimizers.hpp"
+#include "mdp/rng.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define RL_COUNT_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RL_COUNT_MALLOC 0
+#endif
+#endif
+#if !defined(RL_COUNT_MALLOC) && defined(__GLIBC__)
+#define RL_COUNT_MALLOC 1
+#endif
+#if !defined(RL_COUNT_MALLOC)
+#define RL_COUNT_MALLOC 0
+#endif
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> malloc_calls{0};
+}  // namespace
+
+#if RL_COUNT_MALLOC
+extern "C" void* __libc_malloc(std::size_t size);  // NOLINT: glibc's own malloc
+extern "C" void* malloc(std::size_t size) noexcept {
+  if (counting.load(std::memory_order_relaxed)) malloc_calls.fetch_add(1);
+  return __libc_malloc(size);
+}
+#endif
+
+namespace rl::deep {
+namespace {
+
+// Counts the malloc calls of f().
+template <class F>
+long mallocs_of(F f) {
+  malloc_calls = 0;
+  counting = true;
+  f();
+  counting = false;
+  return malloc_calls.load();
+}
+
+TEST(MlpAllocations, NonePerUpdateOrPredictAtAFixedBatchSize) {
+  if (!RL_COUNT_MALLOC) GTEST_SKIP() << "malloc cannot be counted here (sanitizer or not glibc)";
+  Rng rng = make_rng(1);
+  Mlp net({.layer_sizes = {4, 64, 64, 2}}, rng);
+  Mlp target({.layer_sizes = {4, 64, 64, 2}}, rng);
+  Adam adam(net.num_parameters());
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Random(4, 64);
+  const Eigen::MatrixXd y = Eigen::MatrixXd::Random(2, 64);
+  Eigen::MatrixXd mask = Eigen::MatrixXd::Zero(2, 64);
+  mask.row(0).setOnes();
+  const Eigen::VectorXd w = Eigen::VectorXd::Ones(64);
+  Eigen::MatrixXd grad(2, 64);
+  PredictBuffer buffer;
+  const Eigen::Vector4d obs(0.1, 0.2, 0.3, 0.4);
+  auto update = [&] {
+    target.forward(x);
+    huber_loss(net.forward(x), y, grad, 1.0, {&w, &mask});
+    net.backward(grad);
+    clip_gradient_norm(net.gradients(), 10.0);
+    adam.step(net);
+    target.soft_update(net, 0.005);
+    net.predict(obs, buffer);
+  };
+  update();  // the first call sizes the workspaces
+  EXPECT_GT(mallocs_of([&] { net.forward(Eigen::MatrixXd::Random(4, 3)); }), 0)
+      << "the counter does not see Eigen's allocations";
+  EXPECT_GT(mallocs_of([&] { net.predict(obs); }), 0);  // without a buffer it allocates
+  net.forward(x);
+  EXPECT_EQ(mallocs_of([&] {
+              for (int i = 0; i < 10; ++i) update();
+            }),
+            0);
+}
+
+}  // namespace
+}  // namespace rl::deep
