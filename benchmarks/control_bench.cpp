@@ -8,8 +8,10 @@
 // learning across iterations after 1,000 warm-up episodes, so the figures are for the short
 // episodes of a trained agent (about 15–25 steps, ε = 0.1, α = 0.5 as in Fig 6.4).
 // items_per_second = environment steps per second.
-// BM_Parts/<part>: the pieces alone (ε-greedy choice, env step, Q-learning update), for seeing
-// where the time goes.
+// BM_Parts/<part>: the pieces alone (ε-greedy choice, env step, Q-learning update, one random
+// draw), for seeing where the time goes.
+#include <random>
+
 #include <benchmark/benchmark.h>
 
 #include "mdp/gridworlds.hpp"
@@ -117,8 +119,18 @@ void BM_PartQLearningUpdate(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+// One 64-bit draw of rl::Rng (xoshiro256**) against std::mt19937_64, which it replaced: the
+// ε-greedy choice draws once per step.
+template <class Generator>
+void BM_PartRandomDraw(benchmark::State& state) {
+  Generator generator(7);
+  for (auto _ : state) benchmark::DoNotOptimize(generator());
+  state.SetItemsProcessed(state.iterations());
+}
 BENCHMARK(BM_PartEpsilonGreedy);
 BENCHMARK(BM_PartEnvironmentStep);
 BENCHMARK(BM_PartQLearningUpdate);
+BENCHMARK(BM_PartRandomDraw<Rng>);
+BENCHMARK(BM_PartRandomDraw<std::mt19937_64>);
 
 }  // namespace
