@@ -1,14 +1,20 @@
 // At a fixed batch size, a training update (forward, loss, backward, clipping, Adam) and a
-// predict() with a PredictBuffer allocate nothing.
+// predict() with a PredictBuffer allocate nothing; nor does a DQN agent's step at steady state
+// (acting, the environment, replay, the update), with every option switched on.
 //
 // How: this file defines malloc for the test binary (ELF symbol interposition on glibc), counting
 // calls while a flag is set and forwarding every call to glibc's __libc_malloc; Eigen allocates
 // only through malloc. Under AddressSanitizer, which owns malloc itself, the test is skipped.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstddef>
+#include <span>
 
+#include "deep/cartpole.hpp"
+#include "deep/dqn.hpp"
 #include "deep/losses.hpp"
 #include "deep/mlp.hpp"
 #include "deep/optimizers.hpp"
@@ -86,6 +92,53 @@ TEST(MlpAllocations, NonePerUpdateOrPredictAtAFixedBatchSize) {
               for (int i = 0; i < 10; ++i) update();
             }),
             0);
+}
+
+TEST(Dqn, NoAllocationPerStepAtSteadyState) {
+  if (!RL_COUNT_MALLOC) GTEST_SKIP() << "malloc is not counted in this build (sanitizer)";
+  // Warm up (the buffer fills, the workspaces are sized, every option path has run once), then
+  // 2,000 training steps with acting, n-step, prioritized replay, Double DQN and dueling must not
+  // call malloc once.
+  DqnOptions o{.layer_sizes = {4, 16, 16, 2},
+               .batch_size = 32,
+               .buffer_size = 1000,
+               .learning_starts = 100,
+               .total_steps = 10000};
+  o.double_dqn = true;
+  o.dueling = true;
+  o.prioritized = true;
+  o.n_step = 3;
+  o.target_update_interval = 50;
+  Rng rng = make_rng(6);
+  Dqn agent(o, rng);
+  CartPole env;
+  std::array<double, 4> obs{};
+  auto copy = [&](std::span<const double> v) { std::copy(v.begin(), v.end(), obs.begin()); };
+  copy(env.reset(rng));
+  auto run = [&](int steps) {
+    for (int k = 0; k < steps; ++k) {
+      const int a = agent.act(obs, rng);
+      const ControlStep s = env.step(a, rng);
+      agent.observe({.obs = obs,
+                     .action = a,
+                     .reward = s.reward,
+                     .next_obs = s.observation,
+                     .terminated = s.terminated,
+                     .truncated = s.truncated},
+                    rng);
+      if (s.terminated || s.truncated) {
+        copy(env.reset(rng));
+      } else {
+        copy(s.observation);
+      }
+    }
+  };
+  run(1500);
+  EXPECT_EQ(mallocs_of([&] { run(2000); }), 0)
+      << "allocations in 2,000 steps (the agent's own buffers are preallocated; Mlp::predict and "
+         "Mlp::backward must not resize their ping-pong buffers between layers of different "
+         "sizes)";
+  EXPECT_GT(agent.updates(), 3000);
 }
 
 }  // namespace
