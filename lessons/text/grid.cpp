@@ -155,11 +155,7 @@ HeatScale heat_scale(const GridShape& shape, const std::vector<double>& values, 
 
 std::string heat_colour(const HeatScale& scale, double v) {
   if (!scale.active || !std::isfinite(v)) return "";
-  const int n = static_cast<int>(std::size(kHeatRamp));
-  const double t = scale.high > scale.low ? (v - scale.low) / (scale.high - scale.low) : 0.5;
-  const int background =
-      kHeatRamp[std::clamp(static_cast<int>(std::lround(t * (n - 1))), 0, n - 1)];
-  return fmt::format("48;5;{};38;5;{}", background, readable_foreground(background));
+  return heat_sgr(v, scale.low, scale.high);
 }
 
 // --- the box ----------------------------------------------------------------------------------
@@ -330,6 +326,15 @@ std::string side_by_side(const std::vector<std::string>& blocks, int gap) {
     out.push_back(line);
   }
   return join_lines(out);
+}
+
+std::string heat_sgr(double value, double low, double high) {
+  if (!std::isfinite(value)) return "";
+  const int n = static_cast<int>(std::size(kHeatRamp));
+  const double t = high > low ? (value - low) / (high - low) : 0.5;
+  const int background =
+      kHeatRamp[std::clamp(static_cast<int>(std::lround(t * (n - 1))), 0, n - 1)];
+  return fmt::format("48;5;{};38;5;{}", background, readable_foreground(background));
 }
 
 }  // namespace rl::text

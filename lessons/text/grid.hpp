@@ -69,6 +69,11 @@ std::string render_value_policy_grid(const GridShape& shape, const std::vector<d
                                      const std::vector<std::uint16_t>& arrows,
                                      const ValueGridOptions& options, const Style& style);
 
+// The ANSI SGR parameters ("48;5;B;38;5;F") of the heat palette for `value` on the scale
+// [low, high]: a background from dark purple (low) to yellow (high) and a readable foreground.
+// Empty for a non-finite value. Use with paint().
+std::string heat_sgr(double value, double low, double high);
+
 // Places several rendered blocks side by side, separated by `gap` spaces, each block padded to
 // its widest line (used for "k = 0   k = 1   k = 2" sequences).
 std::string side_by_side(const std::vector<std::string>& blocks, int gap = 2);

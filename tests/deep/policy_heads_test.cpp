@@ -93,7 +93,8 @@ TEST(CategoricalHead, LogProbGradientMatchesFiniteDifferences) {
   const std::vector<Action> actions = {3, 0, 2};
   Eigen::MatrixXd mask = Eigen::MatrixXd::Ones(4, 3);
   mask(1, 1) = 0.0;  // column 1 without action 1
-  for (const Eigen::MatrixXd* m : {static_cast<const Eigen::MatrixXd*>(nullptr), &mask}) {
+  for (const Eigen::MatrixXd* m :
+       {static_cast<const Eigen::MatrixXd*>(nullptr), static_cast<const Eigen::MatrixXd*>(&mask)}) {
     const Eigen::MatrixXd g = categorical_log_prob_gradient(z, actions, m);
     for (Eigen::Index j = 0; j < z.cols(); ++j) {
       for (Eigen::Index i = 0; i < z.rows(); ++i) {
