@@ -358,6 +358,10 @@ Reinforce::Reinforce(const ReinforceOptions& options, Rng& rng)
   value_output_gradient_ = Eigen::MatrixXd::Zero(1, kBlockColumns);
   policy_gradient_.resize(policy_.num_parameters());
   probabilities_.resize(num_actions_);
+  // Size the single-sample buffers now, so that the first bootstrap from a truncated episode
+  // (possibly hundreds of episodes in) allocates nothing either.
+  policy_.predict(final_observations_.col(0), predict_buffer_);
+  if (value_) value_->predict(final_observations_.col(0), value_predict_buffer_);
 }
 
 std::string Reinforce::name() const {

@@ -18,6 +18,8 @@
 #include "deep/losses.hpp"
 #include "deep/mlp.hpp"
 #include "deep/optimizers.hpp"
+#include "deep/reinforce.hpp"
+#include "deep/short_corridor.hpp"
 #include "mdp/rng.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -139,6 +141,52 @@ TEST(Dqn, NoAllocationPerStepAtSteadyState) {
          "Mlp::backward must not resize their ping-pong buffers between layers of different "
          "sizes)";
   EXPECT_GT(agent.updates(), 3000);
+}
+
+}  // namespace
+}  // namespace rl::deep
+
+namespace rl::deep {
+namespace {
+
+TEST(Reinforce, NoAllocationPerEpisodeOrUpdateAtSteadyState) {
+  if (!RL_COUNT_MALLOC) GTEST_SKIP() << "malloc is not counted in this build (sanitizer)";
+  // With and without the baseline, one or three episodes per update: after 30 warm-up episodes
+  // (the episode buffers have grown to the longest episode), 30 more episodes with their updates
+  // must not call malloc.
+  for (const bool baseline : {false, true}) {
+    for (const int per_update : {1, 3}) {
+      Rng rng = make_rng(1);
+      ReinforceOptions o;
+      o.baseline = baseline;
+      o.episodes_per_update = per_update;
+      Reinforce learner(o, rng);
+      auto run = [&](int episodes) {
+        for (int e = 0; e < episodes; ++e) {
+          learner.run_episode(rng);
+          if (learner.batch_episodes() == per_update) learner.update();
+        }
+      };
+      run(30);
+      EXPECT_EQ(mallocs_of([&] { run(30); }), 0)
+          << "baseline " << baseline << ", " << per_update << " episode(s) per update";
+    }
+  }
+}
+
+TEST(LinearSoftmaxReinforce, NoAllocationPerEpisodeAtSteadyState) {
+  if (!RL_COUNT_MALLOC) GTEST_SKIP() << "malloc is not counted in this build (sanitizer)";
+  LinearReinforceOptions o;
+  o.alpha = 0x1p-12;
+  o.initial_theta = short_corridor_initial_theta(0.05);
+  LinearSoftmaxReinforce agent(short_corridor_features(), o);
+  ShortCorridor env;
+  Rng rng = make_rng(2);
+  for (int e = 0; e < 200; ++e) agent.run_episode(env, rng);
+  EXPECT_EQ(mallocs_of([&] {
+              for (int e = 0; e < 200; ++e) agent.run_episode(env, rng);
+            }),
+            0);
 }
 
 }  // namespace
