@@ -26,6 +26,7 @@
 #include "deep/dqn.hpp"
 #include "deep/mlp.hpp"
 #include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/policy_training.hpp"
 #include "lessons/cli/registry.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/progress.hpp"
@@ -95,19 +96,6 @@ std::string variant_name(const DqnOptions& o) {
   return name;
 }
 
-// Mean of the last `width` values up to each point (shorter at the start).
-std::vector<double> moving_average(const std::vector<double>& y, int width) {
-  std::vector<double> out(y.size());
-  double sum = 0.0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    sum += y[i];
-    if (i >= static_cast<std::size_t>(width)) sum -= y[i - static_cast<std::size_t>(width)];
-    out[i] =
-        sum / static_cast<double>(std::min<std::size_t>(i + 1, static_cast<std::size_t>(width)));
-  }
-  return out;
-}
-
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -174,16 +162,17 @@ void print_learning_curve(rl::cli::Output& out, const DqnTrainingResult& r) {
     eval_x.push_back(static_cast<double>(e.step));
     eval_y.push_back(e.mean_return);
   }
-  out.chart({{.name = "episode return", .y = r.episode_returns, .x = x},
-             {.name = "moving average (20)", .y = moving_average(r.episode_returns, 20), .x = x},
-             {.name = "greedy checkpoint", .y = eval_y, .x = eval_x}},
-            {.title = "Learning curve: return of each training episode (epsilon-greedy)",
-             .x_label = "steps",
-             .y_label = "return",
-             .width = 96,
-             .height = 14,
-             .y_min = 0.0,
-             .y_max = 500.0});
+  out.chart(
+      {{.name = "episode return", .y = r.episode_returns, .x = x},
+       {.name = "moving average (20)", .y = rl::cli::moving_average(r.episode_returns, 20), .x = x},
+       {.name = "greedy checkpoint", .y = eval_y, .x = eval_x}},
+      {.title = "Learning curve: return of each training episode (epsilon-greedy)",
+       .x_label = "steps",
+       .y_label = "return",
+       .width = 96,
+       .height = 14,
+       .y_min = 0.0,
+       .y_max = 500.0});
 }
 
 void print_final(rl::cli::Output& out, const Dqn& agent, int episodes) {

@@ -1,0 +1,46 @@
+// Training a PolicyLearner in a lesson: the trainer with a progress bar, the learning curves as
+// chart series, and one row of the on-/off-policy comparison table in the thesis's format
+// (steps to a threshold, best test score ± std, steps per second). Shared by lesson-pg and
+// lesson-actor-critic.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "deep/policy_trainer.hpp"
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/table.hpp"
+
+namespace rl::cli {
+
+struct PolicyRun {
+  std::string name;  // the learner's name, e.g. "PPO-clip"
+  std::string task;  // e.g. "CartPole-v1"
+  bool on_policy = true;
+  deep::TrainerResult result;
+  double seconds = 0.0;  // wall time including the tests
+};
+
+// train_policy with a progress bar on a terminal (silent with --quick or when piped), and with
+// --csv DIR the trainer's per-epoch log written to DIR/<file_stem>-training.csv.
+PolicyRun run_policy_training(Output& out, deep::PolicyLearner& learner,
+                              deep::ControlEnvironment& test_env, Rng& rng,
+                              const deep::TrainerOptions& options, const std::string& task,
+                              bool on_policy, const std::string& file_stem);
+
+// Mean of the last `width` values up to each point (fewer at the start).
+std::vector<double> moving_average(const std::vector<double>& y, int width);
+
+// The moving average of the training episodes' returns against the step at which each ended.
+text::Series training_curve(const std::string& name, const deep::TrainerResult& result, int width);
+// The test mean after each epoch against the learner's step count.
+text::Series test_curve(const std::string& name, const deep::TrainerResult& result);
+
+// The comparison table, one row per run: policy (on/off), task, steps to `threshold` (or
+// "never"), best test mean ± std (of that epoch's test episodes), the last test mean, training
+// steps per second (tests excluded), wall seconds.
+text::Table comparison_table(const std::string& title, const std::vector<PolicyRun>& runs,
+                             double threshold);
+
+}  // namespace rl::cli

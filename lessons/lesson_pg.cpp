@@ -1,0 +1,522 @@
+// lesson-pg: policy gradients (Sutton & Barto ch. 13; Williams 1992; Mnih et al. 2016; Schulman
+// et al. 2017).
+//
+// Sections: 1. the short corridor with switched actions (Example 13.1): the exact value of the
+// start state against π(right), REINFORCE (Fig 13.1) and REINFORCE with a baseline (Fig 13.2);
+// 2. REINFORCE with and without a baseline, A2C and PPO on CartPole-v1, their learning curves in
+// one chart and the comparison table (steps to 475, best test score ± std, steps/s), with
+// --seeds N the per-seed steps to 475; the trained policy's π(right) over (θ, θ̇) as a grid;
+// 3. PPO's clipped objective L^CLIP against the ratio for A > 0 and A < 0 (the PPO paper's Fig 1).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "deep/a2c.hpp"
+#include "deep/cartpole.hpp"
+#include "deep/policy_heads.hpp"
+#include "deep/policy_trainer.hpp"
+#include "deep/ppo.hpp"
+#include "deep/reinforce.hpp"
+#include "deep/short_corridor.hpp"
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/policy_training.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/progress.hpp"
+#include "lessons/text/surface.hpp"
+#include "lessons/text/table.hpp"
+#include "mdp/errors.hpp"
+#include "mdp/rng.hpp"
+
+namespace {
+
+using rl::Rng;
+using rl::cli::PolicyRun;
+using rl::deep::CartPole;
+
+constexpr double kSolved = 475.0;  // CartPole-v1's threshold: a test mean of at least 475
+
+struct Settings {
+  std::string section = "all";
+  int episodes = 1000;  // REINFORCE training episodes on CartPole
+  int a2c_steps = 500000;
+  int ppo_steps = 200000;
+  int eval_every_episodes = 50;
+  int eval_every_steps = 10000;
+  int eval_episodes = 100;
+  int seeds = 1;
+  bool keep_training = false;
+  double gamma = 0.99;
+  double clip_epsilon = 0.2;
+  int corridor_runs = 100;
+  int corridor_episodes = 1000;
+};
+
+// Random streams of the lesson.
+enum Stream : std::uint64_t { kReinforce = 0, kBaseline = 1, kA2c = 2, kPpo = 3, kTest = 1000 };
+
+std::string number(double x) {
+  return fmt::format("{:g}", x);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 1. The short corridor
+
+void print_corridor(rl::cli::Output& out, const Settings& s) {
+  out.heading("The short corridor with switched actions - Sutton & Barto, Example 13.1",
+              "three states that look alike, reward -1 per step; in the middle state the actions "
+              "are reversed.\nThe features x(s, right) = [1, 0], x(s, left) = [0, 1] allow only "
+              "one probability p = pi(right) everywhere");
+  out.formula("v(start) = (2p - 4) / (p (1 - p))     (from the three Bellman equations)");
+  const double p_star = rl::deep::short_corridor_optimal_probability();
+  std::vector<double> x, y;
+  for (int i = 1; i <= 99; ++i) {
+    const double p = i / 100.0;
+    x.push_back(p);
+    y.push_back(rl::deep::short_corridor_start_value(p));
+  }
+  out.chart({{.name = "v(start)", .y = y, .x = x}},
+            {.title = "Value of the start state against the probability of right",
+             .x_label = "p = pi(right)",
+             .y_label = "v",
+             .width = 80,
+             .height = 12,
+             .y_min = -100.0,
+             .y_max = 0.0});
+  rl::text::Table t;
+  t.title = "Three policies";
+  t.row_label_header = "policy";
+  t.columns = {"p = pi(right)", "v(start)"};
+  t.precision = {4, 2};
+  t.add_row("epsilon-greedy left (epsilon 0.1)",
+            {0.05, rl::deep::short_corridor_start_value(0.05)});
+  t.add_row("epsilon-greedy right (epsilon 0.1)",
+            {0.95, rl::deep::short_corridor_start_value(0.95)});
+  t.add_row("optimal stochastic, p* = 2 - sqrt 2",
+            {p_star, rl::deep::short_corridor_start_value(p_star)});
+  out.table(t);
+  out.notice(
+      "an action-value method with epsilon-greedy choice can only pick p = 0.05 or 0.95 here, "
+      "because all states look alike; the best policy is stochastic, and a policy-gradient "
+      "method can learn it directly. A deterministic policy never reaches the goal at all.");
+
+  const int episodes = out.quick() ? 100 : s.corridor_episodes;
+  const int runs = out.quick() ? 10 : s.corridor_runs;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<rl::deep::LearningCurve> fig1 =
+      rl::deep::short_corridor_figure_13_1(episodes, runs, out.seed());
+  const std::vector<rl::deep::LearningCurve> fig2 =
+      rl::deep::short_corridor_figure_13_2(episodes, runs, out.seed());
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::vector<double> optimum(static_cast<std::size_t>(episodes),
+                                    rl::deep::short_corridor_start_value(p_star));
+  for (const auto& [figure, curves, formula] :
+       {std::tuple{"REINFORCE on the short corridor - Figure 13.1", &fig1,
+                   "theta <- theta + alpha gamma^t G_t grad ln pi(A_t | S_t, theta)      (13.8)"},
+        std::tuple{"REINFORCE with a baseline - Figure 13.2", &fig2,
+                   "delta = G_t - v(S_t, w);   w <- w + alpha_w delta grad v(S_t, w);\n"
+                   "theta <- theta + alpha_theta gamma^t delta grad ln pi(A_t | S_t, theta)   "
+                   "(13.11)"}}) {
+    out.heading(figure, fmt::format("total reward per episode, mean of {} runs of {} episodes, "
+                                    "starting from pi(right) = 0.05",
+                                    runs, episodes));
+    for (const std::string& line : rl::text::split_lines(formula)) out.formula(line);
+    std::vector<rl::text::Series> series;
+    for (const rl::deep::LearningCurve& c : *curves)
+      series.push_back({.name = c.label, .y = rl::cli::moving_average(c.mean_return, 10), .x = {}});
+    series.push_back({.name = "v* = -11.66", .y = optimum, .x = {}});
+    out.chart(series, {.title = "Total reward per episode (moving average of 10)",
+                       .x_label = "episode",
+                       .y_label = "G0",
+                       .width = 96,
+                       .height = 14,
+                       .y_min = -90.0,
+                       .y_max = -10.0});
+  }
+  out.line(fmt::format("  both figures: {} episodes in {:.2f} s", 5 * episodes * runs, seconds));
+  out.line();
+  out.notice(
+      "with alpha = 2^-12 REINFORCE climbs fastest, with 2^-14 slowest, and all approach the "
+      "optimum from below. The baseline changes nothing in expectation (it does not depend on "
+      "the action) but it centres G_t, so the updates vary less and a much larger step size "
+      "(2^-9) stays stable: REINFORCE with a baseline learns far faster.");
+  out.pause("short corridor");
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. CartPole: REINFORCE ± baseline, A2C, PPO
+
+// REINFORCE counts in episodes: one train(1) call runs one whole episode (and its update). Every
+// `every` episodes the greedy policy is tested; the record has the trainer's shape, so the
+// chart and the table treat it like the step-based learners.
+PolicyRun train_reinforce(rl::cli::Output& out, rl::deep::Reinforce& agent, Rng& rng, int episodes,
+                          int every, int test_episodes, std::uint64_t test_seed) {
+  PolicyRun run{.name = agent.name(), .task = "CartPole-v1", .on_policy = true, .result = {}};
+  rl::deep::TrainerResult& r = run.result;
+  r.best_mean = -std::numeric_limits<double>::infinity();
+  CartPole test_env;
+  rl::text::ProgressBar bar(fmt::format("{} on CartPole-v1", agent.name()), episodes, !out.quick(),
+                            out.style().unicode);
+  const auto start = std::chrono::steady_clock::now();
+  for (int e = 1; e <= episodes; ++e) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const rl::deep::TrainingChunk chunk = agent.train(1, rng);
+    r.train_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.episode_returns.insert(r.episode_returns.end(), chunk.episode_returns.begin(),
+                             chunk.episode_returns.end());
+    r.episode_ends.insert(r.episode_ends.end(), chunk.episode_ends.begin(),
+                          chunk.episode_ends.end());
+    bar.advance();
+    if (e % every != 0 && e != episodes) continue;
+    rl::deep::EpochRecord record;
+    record.epoch = static_cast<int>(r.epochs.size()) + 1;
+    record.steps = agent.steps_done();
+    record.train_episodes = e;  // episodes so far
+    Rng test_rng = rl::make_rng(test_seed, static_cast<std::uint64_t>(record.epoch));
+    record.test = rl::deep::evaluate_policy(agent, test_env, test_episodes, test_rng);
+    if (record.test.mean_return > r.best_mean) {
+      r.best_mean = record.test.mean_return;
+      r.best_std = record.test.std_return;
+      r.best_epoch = record.epoch;
+    }
+    r.epochs.push_back(record);
+  }
+  bar.finish();
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.steps_per_second = r.train_seconds > 0.0 ? agent.steps_done() / r.train_seconds : 0.0;
+  return run;
+}
+
+// The first test checkpoint at or above 475, in training episodes (REINFORCE's record keeps
+// the episode count in train_episodes), or −1.
+int episodes_to_solve(const PolicyRun& run) {
+  for (const rl::deep::EpochRecord& e : run.result.epochs)
+    if (e.test.mean_return >= kSolved) return e.train_episodes;
+  return -1;
+}
+
+// Population standard deviation of the last `n` training returns.
+double recent_spread(const std::vector<double>& returns, int n) {
+  const std::size_t k = std::min(returns.size(), static_cast<std::size_t>(n));
+  if (k == 0) return std::numeric_limits<double>::quiet_NaN();
+  const auto first = returns.end() - static_cast<std::ptrdiff_t>(k);
+  const double mean = std::accumulate(first, returns.end(), 0.0) / static_cast<double>(k);
+  double squares = 0.0;
+  for (auto it = first; it != returns.end(); ++it) squares += (*it - mean) * (*it - mean);
+  return std::sqrt(squares / static_cast<double>(k));
+}
+
+struct CartPoleRuns {
+  std::vector<PolicyRun> runs;
+  std::unique_ptr<rl::deep::Ppo> ppo;  // the trained PPO learner, for the policy grid
+  std::unique_ptr<rl::deep::Reinforce> reinforce;
+};
+
+// One seed of all four learners.
+CartPoleRuns train_cartpole(rl::cli::Output& out, const Settings& s, std::uint64_t seed) {
+  CartPoleRuns all;
+  const bool quick = out.quick();
+  const int episodes = quick ? 20 : s.episodes;
+  const int every_episodes = quick ? 10 : s.eval_every_episodes;
+  const int test_episodes = quick ? 3 : s.eval_episodes;
+  const std::uint64_t test_seed = rl::derive_seed(seed, kTest);
+
+  for (const bool baseline : {false, true}) {
+    rl::deep::ReinforceOptions o;
+    o.baseline = baseline;
+    o.gamma = s.gamma;
+    Rng rng = rl::make_rng(seed, baseline ? kBaseline : kReinforce);
+    auto agent = std::make_unique<rl::deep::Reinforce>(o, rng);
+    all.runs.push_back(
+        train_reinforce(out, *agent, rng, episodes, every_episodes, test_episodes, test_seed));
+    if (baseline) all.reinforce = std::move(agent);
+  }
+
+  const double stop_at = s.keep_training ? std::numeric_limits<double>::infinity() : kSolved;
+  const int every_steps = quick ? 1000 : s.eval_every_steps;
+  {
+    rl::deep::A2cOptions o;
+    o.gamma = s.gamma;
+    Rng rng = rl::make_rng(seed, kA2c);
+    rl::deep::A2c a2c(o, rng);
+    CartPole test_env;
+    const int steps = quick ? 2000 : s.a2c_steps;
+    all.runs.push_back(rl::cli::run_policy_training(out, a2c, test_env, rng,
+                                                    {.epochs = std::max(1, steps / every_steps),
+                                                     .steps_per_epoch = every_steps,
+                                                     .test_episodes = test_episodes,
+                                                     .test_seed = test_seed,
+                                                     .stop_at_score = stop_at,
+                                                     .csv_path = {}},
+                                                    "CartPole-v1", true,
+                                                    fmt::format("a2c-seed{}", seed)));
+  }
+  {
+    rl::deep::PpoOptions o;
+    o.gamma = s.gamma;
+    o.clip_epsilon = s.clip_epsilon;
+    const int steps = quick ? 2000 : s.ppo_steps;
+    o.total_steps = steps;
+    Rng rng = rl::make_rng(seed, kPpo);
+    all.ppo = std::make_unique<rl::deep::Ppo>(o, rng);
+    CartPole test_env;
+    all.runs.push_back(rl::cli::run_policy_training(out, *all.ppo, test_env, rng,
+                                                    {.epochs = std::max(1, steps / every_steps),
+                                                     .steps_per_epoch = every_steps,
+                                                     .test_episodes = test_episodes,
+                                                     .test_seed = test_seed,
+                                                     .stop_at_score = stop_at,
+                                                     .csv_path = {}},
+                                                    "CartPole-v1", true,
+                                                    fmt::format("ppo-seed{}", seed)));
+  }
+  return all;
+}
+
+// π(right | x = 0, ẋ = 0, θ, θ̇) of a categorical policy network over a slice of the state space.
+template <typename Probability>
+void print_policy_slice(rl::cli::Output& out, const std::string& name, Probability p_right) {
+  const rl::text::SurfaceAxis rows{
+      .name = "theta' (rad/s)", .low = -1.0, .high = 1.0, .cells = 9, .precision = 2};
+  const rl::text::SurfaceAxis cols{
+      .name = "theta (rad)", .low = -0.2, .high = 0.2, .cells = 9, .precision = 3};
+  std::vector<double> values;
+  const std::vector<double> thetas = rl::text::axis_centres(cols);
+  std::vector<double> omegas = rl::text::axis_centres(rows);
+  std::reverse(omegas.begin(), omegas.end());  // the top row holds the largest θ̇
+  for (const double omega : omegas)
+    for (const double theta : thetas)
+      values.push_back(p_right(std::vector<double>{0.0, 0.0, theta, omega}));
+  const std::string title = fmt::format("pi(right | x = 0, x' = 0, theta, theta') of {}", name);
+  out.line();
+  out.print(rl::text::render_surface(rows, cols, values,
+                                     {.title = title, .precision = 2, .heat = true}, out.style()) +
+            "\n\n");
+  out.csv(title, rl::text::surface_csv(rows, cols, values, "p_right"));
+  // The middle row holds θ̇ ≈ 0 and the middle column θ ≈ 0 (odd cell counts).
+  const auto at = [&](int r, int c) {
+    return values[static_cast<std::size_t>(r * cols.cells + c)];
+  };
+  const int mid_row = rows.cells / 2, mid_col = cols.cells / 2;
+  out.line(
+      fmt::format("  at theta' = 0, theta from {:.2f} to {:.2f} moves pi(right) from {:.2f} "
+                  "to {:.2f};",
+                  thetas.front(), thetas.back(), at(mid_row, 0), at(mid_row, cols.cells - 1)));
+  out.line(
+      fmt::format("  at theta = 0, theta' from {:.2f} to {:.2f} moves it from {:.2f} to "
+                  "{:.2f}",
+                  omegas.back(), omegas.front(), at(rows.cells - 1, mid_col), at(0, mid_col)));
+  out.line();
+  out.notice(
+      "a good policy pushes right when the pole leans right (theta > 0) or falls to the right "
+      "(theta' > 0), so that the cart moves under the pole: pi(right) grows from the bottom left "
+      "to the top right. The two lines above say which of the two the policy weighs more over "
+      "this slice; a pole already falling fast needs a push even while it still leans the other "
+      "way. Try --seed: different runs find different, equally good boundaries.");
+}
+
+void print_cartpole(rl::cli::Output& out, const Settings& s) {
+  out.heading(
+      "Policy gradients on CartPole-v1: REINFORCE, REINFORCE with a baseline, A2C, PPO",
+      fmt::format("each learner tests its greedy policy on {} episodes at checkpoints:\nevery "
+                  "{} episodes for REINFORCE, every {} steps for A2C and PPO; solved is a test "
+                  "mean of at least 475",
+                  out.quick() ? 3 : s.eval_episodes, s.eval_every_episodes, s.eval_every_steps));
+  out.formula(
+      "REINFORCE: grad J = E[ sum_t G_t grad ln pi(a_t|s_t) ],  with a baseline: G_t - v(s_t)");
+  out.formula("A2C:  L = -mean(A_t ln pi(a_t|s_t)) + c_v mean((V(s_t) - R_t)^2) - c_e mean(H)");
+  out.formula(
+      "PPO:  L^CLIP = mean( min(r_t A_t, clip(r_t, 1 - eps, 1 + eps) A_t) ),  r_t = "
+      "pi / pi_old");
+
+  const int seeds = out.quick() ? 1 : s.seeds;
+  std::vector<std::vector<PolicyRun>> per_seed;
+  CartPoleRuns first;
+  for (int k = 0; k < seeds; ++k) {
+    const std::uint64_t seed = rl::derive_seed(out.seed(), static_cast<std::uint64_t>(k));
+    CartPoleRuns runs = train_cartpole(out, s, seed);
+    per_seed.push_back(runs.runs);
+    if (k == 0) first = std::move(runs);
+  }
+  const std::vector<PolicyRun>& runs = first.runs;
+
+  std::vector<rl::text::Series> curves;
+  for (const PolicyRun& r : runs) curves.push_back(rl::cli::training_curve(r.name, r.result, 20));
+  out.chart(curves, {.title = "Learning curves: return of the training episodes (moving average "
+                              "of 20) against environment steps",
+                     .x_label = "steps (log scale)",
+                     .y_label = "return",
+                     .width = 96,
+                     .height = 16,
+                     .log_x = true,
+                     .y_min = 0.0,
+                     .y_max = 500.0});
+  out.table(rl::cli::comparison_table(seeds > 1
+                                          ? "On-policy methods on CartPole-v1 (the first seed)"
+                                          : "On-policy methods on CartPole-v1",
+                                      runs, kSolved));
+
+  rl::text::Table noise;
+  noise.title = "REINFORCE with and without a baseline";
+  noise.row_label_header = "method";
+  noise.columns = {"episodes to 475", "std of the last 200 returns", "mean of the last 200"};
+  noise.precision = {0, 1, 1};
+  for (int i = 0; i < 2 && i < static_cast<int>(runs.size()); ++i) {
+    const std::vector<double>& g = runs[static_cast<std::size_t>(i)].result.episode_returns;
+    const std::size_t k = std::min<std::size_t>(g.size(), 200);
+    const double mean =
+        k == 0 ? 0.0 : std::accumulate(g.end() - static_cast<std::ptrdiff_t>(k), g.end(), 0.0) / k;
+    const int solved = episodes_to_solve(runs[static_cast<std::size_t>(i)]);
+    noise.add_row(runs[static_cast<std::size_t>(i)].name,
+                  {solved > 0 ? rl::text::Cell(static_cast<double>(solved))
+                              : rl::text::Cell(std::string("never")),
+                   recent_spread(g, 200), mean});
+  }
+  out.table(noise);
+  const PolicyRun* fastest = nullptr;
+  for (const PolicyRun& r : runs) {
+    const long long at = r.result.first_step_reaching(kSolved);
+    if (at > 0 && (!fastest || at < fastest->result.first_step_reaching(kSolved))) fastest = &r;
+  }
+  if (fastest) {
+    out.line(fmt::format("  fewest steps to 475 in this run: {} ({} steps)", fastest->name,
+                         fastest->result.first_step_reaching(kSolved)));
+    out.line();
+  }
+  out.notice(
+      "REINFORCE without a baseline weights every action by its normalised reward-to-go, so its "
+      "updates are noisy: even after a test reaches 475 its training returns keep dropping (the "
+      "spread of its last 200 returns above). The baseline v(s) subtracts what the state was "
+      "expected to give, which lowers that variance. A2C bootstraps from V after 5 steps in 8 "
+      "environments and updates every 40 steps; PPO reuses each 1024-step rollout for 4 epochs "
+      "of minibatches while the clip keeps the new policy near the old one. Which learner gets "
+      "there first changes from seed to seed (try --seeds 5): one run says little.");
+
+  if (seeds > 1) {
+    rl::text::Table t;
+    t.title = fmt::format("Steps to 475 (REINFORCE: episodes) for {} seeds", seeds);
+    t.row_label_header = "seed";
+    for (const PolicyRun& r : runs) t.columns.push_back(r.name);
+    t.precision = std::vector<int>(t.columns.size(), 0);
+    std::vector<int> solved(t.columns.size(), 0);
+    for (int k = 0; k < seeds; ++k) {
+      std::vector<rl::text::Cell> row;
+      for (std::size_t i = 0; i < per_seed[static_cast<std::size_t>(k)].size(); ++i) {
+        const PolicyRun& r = per_seed[static_cast<std::size_t>(k)][i];
+        const long long first_at =
+            i < 2 ? episodes_to_solve(r) : r.result.first_step_reaching(kSolved);
+        row.push_back(first_at > 0 ? rl::text::Cell(static_cast<double>(first_at))
+                                   : rl::text::Cell(std::string("never")));
+        if (first_at > 0) ++solved[i];
+      }
+      t.add_row(fmt::format("{}", k + 1), row);
+    }
+    std::vector<rl::text::Cell> row;
+    for (const int n : solved) row.push_back(fmt::format("{} of {}", n, seeds));
+    t.add_row("solved", row);
+    out.table(t);
+  }
+
+  if (first.ppo) {
+    rl::deep::StochasticPolicy& policy = first.ppo->policy();
+    print_policy_slice(out, first.ppo->name(), [&](const std::vector<double>& obs) {
+      const Eigen::VectorXd logits =
+          policy.network().predict(Eigen::Map<const Eigen::VectorXd>(obs.data(), 4));
+      return 1.0 / (1.0 + std::exp(logits(0) - logits(1)));
+    });
+  }
+  out.pause("CartPole");
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. PPO's clipped objective
+
+void print_clip(rl::cli::Output& out, const Settings& s) {
+  const double eps = s.clip_epsilon;
+  out.heading("PPO's clipped surrogate objective - Schulman et al. 2017, Figure 1",
+              fmt::format("one sample's term of L^CLIP against the probability ratio r, for a "
+                          "positive and a negative advantage, epsilon = {}",
+                          number(eps)));
+  out.formula("L^CLIP(r) = min( r A, clip(r, 1 - eps, 1 + eps) A )      (PPO paper, eq. 7)");
+  std::vector<double> r, plus, minus;
+  for (int i = 0; i <= 200; ++i) {
+    const double ratio = i / 100.0;
+    r.push_back(ratio);
+    plus.push_back(rl::deep::ppo_clip_objective(ratio, 1.0, eps));
+    minus.push_back(rl::deep::ppo_clip_objective(ratio, -1.0, eps));
+  }
+  out.chart({{.name = "A = +1", .y = plus, .x = r}, {.name = "A = -1", .y = minus, .x = r}},
+            {.title = "L^CLIP against r = pi(a|s) / pi_old(a|s)",
+             .x_label = "r",
+             .y_label = "L^CLIP",
+             .width = 80,
+             .height = 14,
+             .y_min = -2.0,
+             .y_max = 1.5});
+  rl::text::Table t;
+  t.title = "Some values, and the gradient that reaches the policy";
+  t.columns = {"r", "A", "L^CLIP", "dL/dr"};
+  t.precision = {2, 0, 2, 2};
+  for (const auto& [ratio, a] : {std::pair{1.5, 1.0}, std::pair{1.1, 1.0}, std::pair{0.5, 1.0},
+                                 std::pair{0.5, -1.0}, std::pair{0.9, -1.0}, std::pair{1.5, -1.0}})
+    t.add_row({ratio, a, rl::deep::ppo_clip_objective(ratio, a, eps),
+               rl::deep::ppo_clip_objective_gradient(ratio, a, eps)});
+  out.table(t);
+  out.notice(fmt::format(
+      "for A > 0 the objective stops growing once r passes 1 + eps = {0}, and for A < 0 once r "
+      "falls below 1 - eps = {1}: beyond those points the gradient is 0, so one batch cannot "
+      "push the policy further from the old one on the side that would improve the objective. "
+      "On the other side (r < {1} with A > 0, r > {0} with A < 0) the min keeps the unclipped "
+      "term, so a step that made things worse is still corrected.",
+      number(1 + eps), number(1 - eps)));
+}
+
+// ---------------------------------------------------------------------------------------------
+
+int run_lesson_pg(int argc, char** argv) {
+  rl::cli::LessonApp app("lesson-pg",
+                         "Policy gradients: REINFORCE with and without a baseline on the short "
+                         "corridor and CartPole-v1, A2C, PPO's clipped objective");
+  Settings s;
+  app.add_choice("--section", s.section, "Only this section",
+                 {"all", "corridor", "cartpole", "clip"});
+  app.add_count("--episodes", s.episodes, "REINFORCE training episodes on CartPole", 1, 100000);
+  app.add_count("--a2c-steps", s.a2c_steps, "A2C training steps on CartPole", 1, 100'000'000);
+  app.add_count("--ppo-steps", s.ppo_steps, "PPO training steps on CartPole", 1, 100'000'000);
+  app.add_count("--eval-every-episodes", s.eval_every_episodes,
+                "REINFORCE: test the greedy policy every N episodes", 1, 100000);
+  app.add_count("--eval-every", s.eval_every_steps, "A2C, PPO: test every N steps", 1, 10'000'000);
+  app.add_count("--eval-episodes", s.eval_episodes, "Test episodes per checkpoint", 1, 10000);
+  app.add_count("--seeds", s.seeds, "Train every CartPole learner with this many seeds", 1, 100);
+  app.add_flag("--keep-training", s.keep_training,
+               "A2C, PPO: train all steps even after a test mean reaches 475");
+  app.add_probability("--gamma", s.gamma, "Discount of the CartPole learners");
+  app.add_real("--clip-epsilon", s.clip_epsilon, "PPO's clip range epsilon", 0.01, 0.99);
+  app.add_count("--runs", s.corridor_runs, "Short corridor: runs per curve", 1, 100000);
+  app.add_count("--corridor-episodes", s.corridor_episodes, "Short corridor: episodes per run", 1,
+                100000);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  rl::cli::Output& out = app.out();
+  if (s.section == "all" || s.section == "corridor") print_corridor(out, s);
+  if (s.section == "all" || s.section == "cartpole") print_cartpole(out, s);
+  if (s.section == "all" || s.section == "clip") print_clip(out, s);
+  return 0;
+}
+
+const rl::cli::Registrar registrar{
+    {.name = "lesson-pg",
+     .summary = "policy gradients: REINFORCE (with a baseline), A2C, PPO; short corridor, CartPole",
+     .figure = "S&B Ex. 13.1, Fig 13.1, 13.2; PPO paper Fig 1",
+     .run = run_lesson_pg,
+     .order = 57}};
+
+}  // namespace
