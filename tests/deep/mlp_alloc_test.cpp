@@ -14,12 +14,15 @@
 #include <span>
 
 #include "deep/cartpole.hpp"
+#include "deep/ddpg.hpp"
 #include "deep/dqn.hpp"
 #include "deep/losses.hpp"
 #include "deep/mlp.hpp"
 #include "deep/optimizers.hpp"
 #include "deep/reinforce.hpp"
+#include "deep/sac.hpp"
 #include "deep/short_corridor.hpp"
+#include "deep/td3.hpp"
 #include "mdp/rng.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -187,6 +190,36 @@ TEST(LinearSoftmaxReinforce, NoAllocationPerEpisodeAtSteadyState) {
               for (int e = 0; e < 200; ++e) agent.run_episode(env, rng);
             }),
             0);
+}
+
+}  // namespace
+}  // namespace rl::deep
+
+namespace rl::deep {
+namespace {
+
+// Off-policy learners at steady state: after the random warm-up and the first updates, 150
+// training steps (each an environment step and one update of batch 128) inside one Pendulum
+// episode must not call malloc. Steps 1,011–1,160 lie inside the sixth episode (200 steps each),
+// so no episode ends and the returned TrainingChunk stays empty.
+template <class Learner, class Options>
+long steady_state_mallocs(const Options& options) {
+  Rng rng = make_rng(4);
+  Learner learner(options, rng);
+  learner.train(1010, rng);
+  return mallocs_of([&] {
+    for (int k = 0; k < 150; ++k) learner.train(1, rng);
+  });
+}
+
+TEST(OffPolicyLearners, NoAllocationPerStepAtSteadyState) {
+  if (!RL_COUNT_MALLOC) GTEST_SKIP() << "malloc is not counted in this build (sanitizer)";
+  EXPECT_EQ((steady_state_mallocs<Ddpg, DdpgOptions>({})), 0) << "DDPG";
+  DdpgOptions ou;
+  ou.noise = NoiseType::ornstein_uhlenbeck;
+  EXPECT_EQ((steady_state_mallocs<Ddpg, DdpgOptions>(ou)), 0) << "DDPG with OU noise";
+  EXPECT_EQ((steady_state_mallocs<Td3, Td3Options>({})), 0) << "TD3";
+  EXPECT_EQ((steady_state_mallocs<Sac, SacOptions>({})), 0) << "SAC";
 }
 
 }  // namespace

@@ -1,0 +1,327 @@
+// lesson-actor-critic: off-policy actor-critic methods for continuous actions on Pendulum-v1
+// (Lillicrap et al. 2016, DDPG; Fujimoto et al. 2018, TD3; Haarnoja et al. 2018, SAC), and the
+// thesis's comparison of on- and off-policy methods (../shared/course/thesis-deep-rl-physics-
+// simulations.txt, §3.6).
+//
+// Sections: training DDPG, TD3 and SAC with test checkpoints (mean action, no noise); their test
+// curves in one chart; the learned value V(s) = Q(s, μ(s)) over (θ, θ̇) as a heat grid and the
+// policy's torque as a grid; PPO (on-policy) on the same task and budget; the comparison table
+// in the thesis's format (steps to −200, best test score ± std, steps/s); with --seeds N the
+// per-seed steps to −200.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "deep/ddpg.hpp"
+#include "deep/pendulum.hpp"
+#include "deep/policy_trainer.hpp"
+#include "deep/ppo.hpp"
+#include "deep/sac.hpp"
+#include "deep/td3.hpp"
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/policy_training.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/chart.hpp"
+#include "lessons/text/surface.hpp"
+#include "lessons/text/table.hpp"
+#include "mdp/rng.hpp"
+
+namespace {
+
+using rl::Rng;
+using rl::cli::PolicyRun;
+using rl::deep::Pendulum;
+
+constexpr double kThreshold = -200.0;  // the bar for Pendulum-v1: a test mean ≥ −200
+
+struct Settings {
+  int steps = 12000;
+  int eval_every = 1000;
+  int eval_episodes = 100;
+  std::string show = "sac";
+  bool on_policy = true;
+  int ppo_steps = 0;  // 0: the same as steps
+  int seeds = 1;
+  double gamma = 0.99;
+  double tau = 0.005;
+  int batch = 64;
+};
+
+enum Stream : std::uint64_t { kDdpg = 10, kTd3 = 11, kSac = 12, kPpo = 13, kTest = 1000 };
+
+std::string number(double x) {
+  return fmt::format("{:g}", x);
+}
+
+// The trained learners of one seed, kept for the value and torque grids.
+struct OffPolicyRuns {
+  std::vector<PolicyRun> runs;
+  std::unique_ptr<rl::deep::Ddpg> ddpg;
+  std::unique_ptr<rl::deep::Td3> td3;
+  std::unique_ptr<rl::deep::Sac> sac;
+};
+
+OffPolicyRuns train_off_policy(rl::cli::Output& out, const Settings& s, std::uint64_t seed) {
+  OffPolicyRuns all;
+  const bool quick = out.quick();
+  const int every = quick ? 200 : s.eval_every;
+  const int steps = quick ? 600 : s.steps;
+  const rl::deep::TrainerOptions trainer{.epochs = std::max(1, steps / every),
+                                         .steps_per_epoch = every,
+                                         .test_episodes = quick ? 2 : s.eval_episodes,
+                                         .test_seed = rl::derive_seed(seed, kTest),
+                                         .stop_at_score = std::numeric_limits<double>::infinity(),
+                                         .csv_path = {}};
+  // --quick: a short warm-up so that a few updates happen.
+  const long long warmup = quick ? 200 : 1000;
+  Pendulum test_env;
+  {
+    rl::deep::DdpgOptions o;
+    o.gamma = s.gamma;
+    o.tau = s.tau;
+    o.batch_size = s.batch;
+    o.start_steps = o.update_after = std::max<long long>(warmup, s.batch);
+    Rng rng = rl::make_rng(seed, kDdpg);
+    all.ddpg = std::make_unique<rl::deep::Ddpg>(o, rng);
+    all.runs.push_back(rl::cli::run_policy_training(out, *all.ddpg, test_env, rng, trainer,
+                                                    "Pendulum-v1", false,
+                                                    fmt::format("ddpg-seed{}", seed)));
+  }
+  {
+    rl::deep::Td3Options o;
+    o.gamma = s.gamma;
+    o.tau = s.tau;
+    o.batch_size = s.batch;
+    o.start_steps = o.update_after = std::max<long long>(warmup, s.batch);
+    Rng rng = rl::make_rng(seed, kTd3);
+    all.td3 = std::make_unique<rl::deep::Td3>(o, rng);
+    all.runs.push_back(rl::cli::run_policy_training(out, *all.td3, test_env, rng, trainer,
+                                                    "Pendulum-v1", false,
+                                                    fmt::format("td3-seed{}", seed)));
+  }
+  {
+    rl::deep::SacOptions o;
+    o.gamma = s.gamma;
+    o.tau = s.tau;
+    o.batch_size = s.batch;
+    o.start_steps = o.update_after = std::max<long long>(warmup, s.batch);
+    Rng rng = rl::make_rng(seed, kSac);
+    all.sac = std::make_unique<rl::deep::Sac>(o, rng);
+    all.runs.push_back(rl::cli::run_policy_training(out, *all.sac, test_env, rng, trainer,
+                                                    "Pendulum-v1", false,
+                                                    fmt::format("sac-seed{}", seed)));
+  }
+  return all;
+}
+
+PolicyRun train_ppo(rl::cli::Output& out, const Settings& s, std::uint64_t seed) {
+  const bool quick = out.quick();
+  const int every = quick ? 512 : s.eval_every;
+  const int steps = quick ? 1024 : (s.ppo_steps > 0 ? s.ppo_steps : s.steps);
+  // The RL Zoo's Pendulum settings (deep/ppo.hpp): with the CartPole defaults the critic's
+  // large gradients swamp the joint clipping and the policy hardly moves.
+  rl::deep::PpoOptions o;
+  o.environment = "Pendulum-v1";
+  o.continuous_actions = true;
+  o.num_envs = 4;
+  o.num_steps = quick ? 256 : 1024;
+  o.num_minibatches = o.num_envs * o.num_steps / 64;
+  o.epochs = 10;
+  o.gamma = 0.9;
+  o.learning_rate = 1e-3;
+  o.entropy_coefficient = 0.0;
+  o.max_grad_norm = 0.0;
+  o.total_steps = steps;
+  Rng rng = rl::make_rng(seed, kPpo);
+  rl::deep::Ppo ppo(o, rng);
+  Pendulum test_env;
+  return rl::cli::run_policy_training(out, ppo, test_env, rng,
+                                      {.epochs = std::max(1, steps / every),
+                                       .steps_per_epoch = every,
+                                       .test_episodes = quick ? 2 : s.eval_episodes,
+                                       .test_seed = rl::derive_seed(seed, kTest),
+                                       .stop_at_score = std::numeric_limits<double>::infinity(),
+                                       .csv_path = {}},
+                                      "Pendulum-v1", true,
+                                      fmt::format("ppo-pendulum-seed{}", seed));
+}
+
+// V(s) = Q(s, μ(s)) and μ(s) over θ (columns, upright at 0) and θ̇ (rows) for one learner.
+template <typename Learner>
+void print_surfaces(rl::cli::Output& out, Learner& learner, const std::string& name) {
+  const rl::text::SurfaceAxis rows{
+      .name = "theta' (rad/s)", .low = -8.0, .high = 8.0, .cells = 9, .precision = 1};
+  const rl::text::SurfaceAxis cols{.name = "theta (rad, 0 = upright)",
+                                   .low = -std::numbers::pi,
+                                   .high = std::numbers::pi,
+                                   .cells = 13,
+                                   .precision = 2};
+  std::vector<double> values, torques;
+  std::vector<double> omegas = rl::text::axis_centres(rows);
+  std::reverse(omegas.begin(), omegas.end());  // the top row holds the largest θ̇
+  const std::vector<double> thetas = rl::text::axis_centres(cols);
+  for (const double omega : omegas) {
+    for (const double theta : thetas) {
+      const double obs[3] = {std::cos(theta), std::sin(theta), omega};
+      double torque[1] = {0.0};
+      learner.mean_action(obs, torque);
+      torques.push_back(torque[0]);
+      values.push_back(learner.q_value(obs, torque));
+    }
+  }
+  const std::string value_title = fmt::format("V(s) = Q(s, mu(s)) of {}", name);
+  out.print(rl::text::render_surface(rows, cols, values,
+                                     {.title = value_title, .precision = 0, .heat = true},
+                                     out.style()) +
+            "\n\n");
+  out.csv(value_title, rl::text::surface_csv(rows, cols, values, "value"));
+  const std::string torque_title = fmt::format("The torque mu(s) of {} (N m, in [-2, 2])", name);
+  out.print(rl::text::render_surface(rows, cols, torques,
+                                     {.title = torque_title, .precision = 1, .heat = true},
+                                     out.style()) +
+            "\n\n");
+  out.csv(torque_title, rl::text::surface_csv(rows, cols, torques, "torque"));
+  out.notice(
+      "the value is highest at the top (theta = 0, theta' = 0) and along a diagonal band: the "
+      "states from which the swing itself carries the pendulum up, moving towards theta = 0. "
+      "Hanging still at theta = +-pi is among the worst: it takes the longest pumping. The torque "
+      "is mostly at its bounds (+-2, bang-bang): the motor is too weak to lift the pendulum "
+      "directly, so the policy pushes with the swing to pump energy and brakes near the top. "
+      "Pendulum-v1 is symmetric (mu(-theta, -theta') = -mu(theta, theta') would be as good), but "
+      "a learned policy is only roughly so.");
+}
+
+int run_lesson_actor_critic(int argc, char** argv) {
+  rl::cli::LessonApp app("lesson-actor-critic",
+                         "Off-policy actor-critic on Pendulum-v1: DDPG, TD3 and SAC, against "
+                         "on-policy PPO");
+  Settings s;
+  app.add_count("--steps", s.steps, "Training steps of DDPG, TD3 and SAC", 1, 10'000'000);
+  app.add_count("--eval-every", s.eval_every, "Test the mean action every N steps", 1, 10'000'000);
+  app.add_count("--eval-episodes", s.eval_episodes, "Test episodes per checkpoint", 1, 10000);
+  app.add_choice("--show", s.show, "Learner whose value and torque are drawn",
+                 {"ddpg", "td3", "sac"});
+  app.add_count("--ppo-steps", s.ppo_steps,
+                "Training steps of the on-policy PPO comparison (0: as many as --steps)", 0,
+                10'000'000);
+  bool no_ppo = false;
+  app.add_flag("--no-ppo", no_ppo, "Skip the on-policy PPO run");
+  app.add_count("--seeds", s.seeds, "Train DDPG, TD3 and SAC with this many seeds", 1, 100);
+  app.add_probability("--gamma", s.gamma,
+                      "Discount of DDPG, TD3 and SAC (PPO keeps the RL Zoo's 0.9)");
+  app.add_probability("--tau", s.tau, "Polyak step of the target networks");
+  app.add_count("--batch", s.batch, "Mini-batch size", 1, 4096);
+  if (auto exit_code = app.parse(argc, argv)) return *exit_code;
+  s.on_policy = !no_ppo;
+  rl::cli::Output& out = app.out();
+
+  out.heading(
+      "DDPG, TD3 and SAC on Pendulum-v1 (continuous torque)",
+      fmt::format("swing a pendulum up and hold it: observation (cos theta, sin theta, theta'), "
+                  "torque u in [-2, 2],\nreward -(theta^2 + 0.1 theta'^2 + 0.001 u^2), 200 steps "
+                  "an episode; the bar is a test mean of -200.\nEach learner: {} steps, tested "
+                  "every {} steps on {} episodes with its mean action; gamma {}, tau {}, batch {}",
+                  out.quick() ? 600 : s.steps, out.quick() ? 200 : s.eval_every,
+                  out.quick() ? 2 : s.eval_episodes, number(s.gamma), number(s.tau), s.batch));
+  out.formula("DDPG: y = r + gamma (1 - d) Q'(s', mu'(s'));   actor: ascend Q(s, mu(s))");
+  out.formula(
+      "TD3:  y = r + gamma (1 - d) min_i Q_i'(s', mu'(s') + clip(eps, -c, c));   actor "
+      "every 2nd update");
+  out.formula(
+      "SAC:  y = r + gamma (1 - d) (min_i Q_i'(s', a') - alpha log pi(a'|s')),  a' ~ "
+      "pi(.|s')");
+
+  const int seeds = out.quick() ? 1 : s.seeds;
+  std::vector<std::vector<PolicyRun>> per_seed;
+  OffPolicyRuns first;
+  for (int k = 0; k < seeds; ++k) {
+    const std::uint64_t seed = rl::derive_seed(out.seed(), static_cast<std::uint64_t>(k));
+    OffPolicyRuns runs = train_off_policy(out, s, seed);
+    per_seed.push_back(runs.runs);
+    if (k == 0) first = std::move(runs);
+  }
+  std::vector<PolicyRun> runs = first.runs;
+  if (s.on_policy) runs.push_back(train_ppo(out, s, rl::derive_seed(out.seed(), 0)));
+
+  std::vector<rl::text::Series> curves;
+  for (const PolicyRun& r : runs) curves.push_back(rl::cli::test_curve(r.name, r.result));
+  out.chart(curves, {.title = "Test mean return (mean action) against training steps",
+                     .x_label = "steps",
+                     .y_label = "return",
+                     .width = 96,
+                     .height = 16,
+                     .y_min = -1600.0,
+                     .y_max = 0.0});
+  out.table(rl::cli::comparison_table(
+      "On- and off-policy methods on Pendulum-v1 (the thesis's Tables 3-3 to 3-8 in one)", runs,
+      kThreshold));
+  if (s.on_policy) {
+    const PolicyRun& ppo = runs.back();
+    const double fastest_off =
+        std::max({runs[0].result.steps_per_second, runs[1].result.steps_per_second,
+                  runs[2].result.steps_per_second});
+    out.line(fmt::format(
+        "  PPO: {} steps at {:.0f} steps/s ({:.0f}x the fastest off-policy "
+        "learner), best test mean {:.0f}",
+        ppo.result.epochs.empty() ? 0 : ppo.result.epochs.back().steps, ppo.result.steps_per_second,
+        ppo.result.steps_per_second / std::max(fastest_off, 1e-9), ppo.result.best_mean));
+    out.line();
+  }
+  out.notice(
+      "the off-policy learners update on a replay batch after every environment step, so each "
+      "transition is reused in many updates, and they pass -200 within a few thousand steps. PPO "
+      "uses each rollout for 10 epochs and then throws it away: with the same budget it is still "
+      "far from -200 (with the RL Zoo's settings it needs about 60,000 steps), although each of "
+      "its steps costs far less. This is the thesis's finding: off-policy methods are more "
+      "sample-efficient, on-policy ones cheaper per step. Over several seeds (--seeds 5) TD3 and "
+      "SAC are usually steadier than DDPG, whose single critic overestimates Q.");
+
+  if (seeds > 1) {
+    rl::text::Table t;
+    t.title = fmt::format("Steps to {} for {} seeds", kThreshold, seeds);
+    t.row_label_header = "seed";
+    for (const PolicyRun& r : first.runs) t.columns.push_back(r.name);
+    t.precision = std::vector<int>(t.columns.size(), 0);
+    std::vector<int> solved(t.columns.size(), 0);
+    for (int k = 0; k < seeds; ++k) {
+      std::vector<rl::text::Cell> row;
+      for (std::size_t i = 0; i < per_seed[static_cast<std::size_t>(k)].size(); ++i) {
+        const long long at =
+            per_seed[static_cast<std::size_t>(k)][i].result.first_step_reaching(kThreshold);
+        row.push_back(at > 0 ? rl::text::Cell(static_cast<double>(at))
+                             : rl::text::Cell(std::string("never")));
+        if (at > 0) ++solved[i];
+      }
+      t.add_row(fmt::format("{}", k + 1), row);
+    }
+    std::vector<rl::text::Cell> row;
+    for (const int n : solved) row.push_back(fmt::format("{} of {}", n, seeds));
+    t.add_row("reached", row);
+    out.table(t);
+  }
+  out.pause("training");
+
+  out.heading("What the critic and the actor learned",
+              "over the angle theta (columns; 0 is upright, +-pi hanging down) and the angular "
+              "velocity theta' (rows)");
+  if (s.show == "ddpg") print_surfaces(out, *first.ddpg, "DDPG");
+  if (s.show == "td3") print_surfaces(out, *first.td3, "TD3");
+  if (s.show == "sac") print_surfaces(out, *first.sac, "SAC");
+  return 0;
+}
+
+const rl::cli::Registrar registrar{
+    {.name = "lesson-actor-critic",
+     .summary = "off-policy actor-critic on Pendulum: DDPG, TD3, SAC; on- vs off-policy",
+     .figure = "Lillicrap 2016; Fujimoto 2018; Haarnoja 2018; thesis 3.6",
+     .run = run_lesson_actor_critic,
+     .order = 58}};
+
+}  // namespace
