@@ -9,6 +9,7 @@
 // in the thesis's format (steps to −200, best test score ± std, steps/s); with --seeds N the
 // per-seed steps to −200.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -68,6 +69,27 @@ struct OffPolicyRuns {
   std::unique_ptr<rl::deep::Sac> sac;
 };
 
+// Trains one off-policy learner with the lesson's shared options (everything else keeps the
+// learner's defaults) and appends its run.
+template <class Learner, class Options>
+std::unique_ptr<Learner> train_learner(rl::cli::Output& out, const Settings& s, Options options,
+                                       std::uint64_t seed, Stream stream,
+                                       const rl::deep::TrainerOptions& trainer, long long warmup,
+                                       Pendulum& test_env, std::vector<PolicyRun>& runs) {
+  options.gamma = s.gamma;
+  options.tau = s.tau;
+  options.batch_size = s.batch;
+  options.start_steps = options.update_after = warmup;
+  Rng rng = rl::make_rng(seed, stream);
+  auto learner = std::make_unique<Learner>(options, rng);
+  std::string stem = learner->name();
+  std::transform(stem.begin(), stem.end(), stem.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  runs.push_back(rl::cli::run_policy_training(out, *learner, test_env, rng, trainer, "Pendulum-v1",
+                                              false, fmt::format("{}-seed{}", stem, seed)));
+  return learner;
+}
+
 OffPolicyRuns train_off_policy(rl::cli::Output& out, const Settings& s, std::uint64_t seed) {
   OffPolicyRuns all;
   const bool quick = out.quick();
@@ -80,44 +102,14 @@ OffPolicyRuns train_off_policy(rl::cli::Output& out, const Settings& s, std::uin
                                          .stop_at_score = std::numeric_limits<double>::infinity(),
                                          .csv_path = {}};
   // --quick: a short warm-up so that a few updates happen.
-  const long long warmup = quick ? 200 : 1000;
+  const long long warmup = std::max<long long>(quick ? 200 : 1000, s.batch);
   Pendulum test_env;
-  {
-    rl::deep::DdpgOptions o;
-    o.gamma = s.gamma;
-    o.tau = s.tau;
-    o.batch_size = s.batch;
-    o.start_steps = o.update_after = std::max<long long>(warmup, s.batch);
-    Rng rng = rl::make_rng(seed, kDdpg);
-    all.ddpg = std::make_unique<rl::deep::Ddpg>(o, rng);
-    all.runs.push_back(rl::cli::run_policy_training(out, *all.ddpg, test_env, rng, trainer,
-                                                    "Pendulum-v1", false,
-                                                    fmt::format("ddpg-seed{}", seed)));
-  }
-  {
-    rl::deep::Td3Options o;
-    o.gamma = s.gamma;
-    o.tau = s.tau;
-    o.batch_size = s.batch;
-    o.start_steps = o.update_after = std::max<long long>(warmup, s.batch);
-    Rng rng = rl::make_rng(seed, kTd3);
-    all.td3 = std::make_unique<rl::deep::Td3>(o, rng);
-    all.runs.push_back(rl::cli::run_policy_training(out, *all.td3, test_env, rng, trainer,
-                                                    "Pendulum-v1", false,
-                                                    fmt::format("td3-seed{}", seed)));
-  }
-  {
-    rl::deep::SacOptions o;
-    o.gamma = s.gamma;
-    o.tau = s.tau;
-    o.batch_size = s.batch;
-    o.start_steps = o.update_after = std::max<long long>(warmup, s.batch);
-    Rng rng = rl::make_rng(seed, kSac);
-    all.sac = std::make_unique<rl::deep::Sac>(o, rng);
-    all.runs.push_back(rl::cli::run_policy_training(out, *all.sac, test_env, rng, trainer,
-                                                    "Pendulum-v1", false,
-                                                    fmt::format("sac-seed{}", seed)));
-  }
+  all.ddpg = train_learner<rl::deep::Ddpg>(out, s, rl::deep::DdpgOptions{}, seed, kDdpg, trainer,
+                                           warmup, test_env, all.runs);
+  all.td3 = train_learner<rl::deep::Td3>(out, s, rl::deep::Td3Options{}, seed, kTd3, trainer,
+                                         warmup, test_env, all.runs);
+  all.sac = train_learner<rl::deep::Sac>(out, s, rl::deep::SacOptions{}, seed, kSac, trainer,
+                                         warmup, test_env, all.runs);
   return all;
 }
 
@@ -280,32 +272,15 @@ int run_lesson_actor_critic(int argc, char** argv) {
       "uses each rollout for 10 epochs and then throws it away: with the same budget it is still "
       "far from -200 (with the RL Zoo's settings it needs about 60,000 steps), although each of "
       "its steps costs far less. This is the thesis's finding: off-policy methods are more "
-      "sample-efficient, on-policy ones cheaper per step. Over several seeds (--seeds 5) TD3 and "
-      "SAC are usually steadier than DDPG, whose single critic overestimates Q.");
+      "sample-efficient, on-policy ones cheaper per step. TD3 and SAC bootstrap from the minimum "
+      "of two critics, against the overestimation a single critic (DDPG's) is prone to; on this "
+      "small task all three get there (--seeds 5 shows the spread).");
 
-  if (seeds > 1) {
-    rl::text::Table t;
-    t.title = fmt::format("Steps to {} for {} seeds", kThreshold, seeds);
-    t.row_label_header = "seed";
-    for (const PolicyRun& r : first.runs) t.columns.push_back(r.name);
-    t.precision = std::vector<int>(t.columns.size(), 0);
-    std::vector<int> solved(t.columns.size(), 0);
-    for (int k = 0; k < seeds; ++k) {
-      std::vector<rl::text::Cell> row;
-      for (std::size_t i = 0; i < per_seed[static_cast<std::size_t>(k)].size(); ++i) {
-        const long long at =
-            per_seed[static_cast<std::size_t>(k)][i].result.first_step_reaching(kThreshold);
-        row.push_back(at > 0 ? rl::text::Cell(static_cast<double>(at))
-                             : rl::text::Cell(std::string("never")));
-        if (at > 0) ++solved[i];
-      }
-      t.add_row(fmt::format("{}", k + 1), row);
-    }
-    std::vector<rl::text::Cell> row;
-    for (const int n : solved) row.push_back(fmt::format("{} of {}", n, seeds));
-    t.add_row("reached", row);
-    out.table(t);
-  }
+  if (seeds > 1)
+    out.table(rl::cli::per_seed_table(
+        fmt::format("Steps to {} for {} seeds", kThreshold, seeds), per_seed,
+        [](std::size_t, const PolicyRun& r) { return r.result.first_step_reaching(kThreshold); },
+        "reached"));
   out.pause("training");
 
   out.heading("What the critic and the actor learned",

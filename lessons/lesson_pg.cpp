@@ -393,37 +393,44 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
     out.line();
   }
   out.notice(
-      "REINFORCE without a baseline weights every action by its normalised reward-to-go, so its "
-      "updates are noisy: even after a test reaches 475 its training returns keep dropping (the "
-      "spread of its last 200 returns above). The baseline v(s) subtracts what the state was "
-      "expected to give, which lowers that variance. A2C bootstraps from V after 5 steps in 8 "
-      "environments and updates every 40 steps; PPO reuses each 1024-step rollout for 4 epochs "
-      "of minibatches while the clip keeps the new policy near the old one. Which learner gets "
-      "there first changes from seed to seed (try --seeds 5): one run says little.");
+      "REINFORCE weights every action of an episode by its normalised reward-to-go; subtracting "
+      "the baseline v(s), what the state was expected to give, leaves the expected gradient as "
+      "it is but lowers its variance. On CartPole one run shows little of it: with --seeds 5 "
+      "compare the spread of the last 200 returns and how many seeds solve the task or fall "
+      "back. A2C bootstraps from V after 5 steps in 8 environments and updates every 40 steps; "
+      "PPO reuses each 1024-step rollout for 4 epochs of minibatches while the clip keeps the "
+      "new policy near the old one. Which learner gets there first changes from seed to seed.");
 
   if (seeds > 1) {
+    // REINFORCE (the first two columns) counts episodes, A2C and PPO steps.
+    out.table(rl::cli::per_seed_table(
+        fmt::format("Steps to 475 (REINFORCE: episodes) for {} seeds", seeds), per_seed,
+        [](std::size_t learner, const PolicyRun& r) -> long long {
+          return learner < 2 ? episodes_to_solve(r) : r.result.first_step_reaching(kSolved);
+        },
+        "solved"));
     rl::text::Table t;
-    t.title = fmt::format("Steps to 475 (REINFORCE: episodes) for {} seeds", seeds);
-    t.row_label_header = "seed";
-    for (const PolicyRun& r : runs) t.columns.push_back(r.name);
-    t.precision = std::vector<int>(t.columns.size(), 0);
-    std::vector<int> solved(t.columns.size(), 0);
-    for (int k = 0; k < seeds; ++k) {
-      std::vector<rl::text::Cell> row;
-      for (std::size_t i = 0; i < per_seed[static_cast<std::size_t>(k)].size(); ++i) {
-        const PolicyRun& r = per_seed[static_cast<std::size_t>(k)][i];
-        const long long first_at =
-            i < 2 ? episodes_to_solve(r) : r.result.first_step_reaching(kSolved);
-        row.push_back(first_at > 0 ? rl::text::Cell(static_cast<double>(first_at))
-                                   : rl::text::Cell(std::string("never")));
-        if (first_at > 0) ++solved[i];
+    t.title = fmt::format("REINFORCE with and without a baseline over {} seeds", seeds);
+    t.row_label_header = "method";
+    t.columns = {"seeds solving", "mean std of the last 200", "seeds falling back"};
+    t.precision = {0, 1, 0};
+    for (std::size_t i = 0; i < 2; ++i) {
+      int solved = 0, fell_back = 0;
+      double spread = 0.0;
+      for (const std::vector<PolicyRun>& seed_runs : per_seed) {
+        const PolicyRun& r = seed_runs[i];
+        const bool solved_once = episodes_to_solve(r) > 0;
+        solved += solved_once ? 1 : 0;
+        fell_back += solved_once && r.result.epochs.back().test.mean_return < kSolved ? 1 : 0;
+        spread += recent_spread(r.result.episode_returns, 200) / seeds;
       }
-      t.add_row(fmt::format("{}", k + 1), row);
+      t.add_row(per_seed.front()[i].name,
+                {fmt::format("{} of {}", solved, seeds), spread, static_cast<double>(fell_back)});
     }
-    std::vector<rl::text::Cell> row;
-    for (const int n : solved) row.push_back(fmt::format("{} of {}", n, seeds));
-    t.add_row("solved", row);
     out.table(t);
+    out.line(
+        "  falling back: a test mean of 475 or more at some checkpoint, below 475 at the last");
+    out.line();
   }
 
   if (first.ppo) {

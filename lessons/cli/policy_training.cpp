@@ -62,19 +62,46 @@ text::Table comparison_table(const std::string& title, const std::vector<PolicyR
   text::Table t;
   t.title = title;
   t.row_label_header = "method";
-  t.columns = {"policy",    "task",   fmt::format("steps to {}", threshold),
-               "best test", "± std",  "last test",
-               "steps/s",   "seconds"};
-  t.precision = {0, 0, 0, 1, 1, 1, 0, 1};
+  t.columns = {
+      "policy", fmt::format("steps to {}", threshold), "best test", "std", "last test", "steps/s",
+      "seconds"};
+  t.precision = {0, 0, 1, 1, 1, 0, 1};
   for (const PolicyRun& r : runs) {
     const long long first = r.result.first_step_reaching(threshold);
     const double last = r.result.epochs.empty() ? 0.0 : r.result.epochs.back().test.mean_return;
     t.add_row(
         r.name,
-        {std::string(r.on_policy ? "on" : "off"), r.task,
+        {std::string(r.on_policy ? "on" : "off"),
          first >= 0 ? text::Cell(static_cast<double>(first)) : text::Cell(std::string("never")),
          r.result.best_mean, r.result.best_std, last, r.result.steps_per_second, r.seconds});
   }
+  return t;
+}
+
+text::Table per_seed_table(
+    const std::string& title, const std::vector<std::vector<PolicyRun>>& per_seed,
+    const std::function<long long(std::size_t, const PolicyRun&)>& first_reaching,
+    const std::string& reached_label) {
+  text::Table t;
+  t.title = title;
+  t.row_label_header = "seed";
+  if (per_seed.empty()) return t;
+  for (const PolicyRun& r : per_seed.front()) t.columns.push_back(r.name);
+  t.precision = std::vector<int>(t.columns.size(), 0);
+  std::vector<int> reached(t.columns.size(), 0);
+  for (std::size_t k = 0; k < per_seed.size(); ++k) {
+    std::vector<text::Cell> row;
+    for (std::size_t i = 0; i < per_seed[k].size() && i < t.columns.size(); ++i) {
+      const long long at = first_reaching(i, per_seed[k][i]);
+      row.push_back(at > 0 ? text::Cell(static_cast<double>(at))
+                           : text::Cell(std::string("never")));
+      if (at > 0) ++reached[i];
+    }
+    t.add_row(fmt::format("{}", k + 1), row);
+  }
+  std::vector<text::Cell> row;
+  for (const int n : reached) row.push_back(fmt::format("{} of {}", n, per_seed.size()));
+  t.add_row(reached_label, row);
   return t;
 }
 

@@ -4,6 +4,7 @@
 // lesson-actor-critic.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,10 +38,18 @@ text::Series training_curve(const std::string& name, const deep::TrainerResult& 
 // The test mean after each epoch against the learner's step count.
 text::Series test_curve(const std::string& name, const deep::TrainerResult& result);
 
-// The comparison table, one row per run: policy (on/off), task, steps to `threshold` (or
-// "never"), best test mean ± std (of that epoch's test episodes), the last test mean, training
-// steps per second (tests excluded), wall seconds.
+// The comparison table, one row per run (name the task in the title): policy (on/off), steps to
+// `threshold` (or "never"), the best test mean and the std of that epoch's test episodes, the
+// last test mean, training steps per second (tests excluded), wall seconds.
 text::Table comparison_table(const std::string& title, const std::vector<PolicyRun>& runs,
                              double threshold);
+
+// One row per seed and one column per learner: when each first reached the threshold, as
+// `first_reaching(learner index, run)` says (a step or an episode count; ≤ 0: never), and a last
+// row "<reached_label>" with "k of N".
+text::Table per_seed_table(
+    const std::string& title, const std::vector<std::vector<PolicyRun>>& per_seed,
+    const std::function<long long(std::size_t, const PolicyRun&)>& first_reaching,
+    const std::string& reached_label);
 
 }  // namespace rl::cli

@@ -27,7 +27,11 @@ std::vector<double> axis_centres(const SurfaceAxis& axis) {
   check_axis(axis);
   std::vector<double> centres;
   const double width = (axis.high - axis.low) / axis.cells;
-  for (int i = 0; i < axis.cells; ++i) centres.push_back(axis.low + (i + 0.5) * width);
+  for (int i = 0; i < axis.cells; ++i) {
+    const double c = axis.low + (i + 0.5) * width;
+    // A centre that should be 0 comes out as ±1e-17 and would print as "-0.00".
+    centres.push_back(std::abs(c) < 1e-9 * width ? 0.0 : c);
+  }
   return centres;
 }
 

@@ -21,6 +21,12 @@ TEST(Surface, AxisCentres) {
   EXPECT_EQ(axis_centres(kCols), (std::vector<double>{0.5, 1.5, 2.5}));
 }
 
+TEST(Surface, ACentreAtZeroIsExactlyZero) {
+  // −0.2 + 4.5 × 0.4/9 is −1.4e-17 in floating point: it must print as 0.000, not -0.000.
+  const SurfaceAxis axis{.name = "theta", .low = -0.2, .high = 0.2, .cells = 9, .precision = 3};
+  EXPECT_EQ(axis_centres(axis)[4], 0.0);
+}
+
 TEST(Surface, AsciiGoldenWithTheLargestRowOnTop) {
   // Cell width = widest value (1) + 1; the middle column label would overlap the first, so only
   // the first and last are drawn, right-aligned under their cells.
