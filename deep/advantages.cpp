@@ -139,21 +139,28 @@ std::vector<double> td_errors(const Rollout& rollout, double gamma) {
   return delta;
 }
 
-GaeResult gae(const Rollout& rollout, double gamma, double lambda) {
+void gae(const Rollout& rollout, double gamma, double lambda, GaeResult& out) {
+  check_rollout("gae", rollout);
+  check_unit("gae", "gamma", gamma);
   check_unit("gae", "lambda", lambda);
-  const std::vector<double> delta = td_errors(rollout, gamma);  // validates the rest
   const int n = size(rollout);
-  GaeResult out;
   out.advantages.resize(static_cast<std::size_t>(n));
   out.returns.resize(static_cast<std::size_t>(n));
   for (int t = n - 1; t >= 0; --t) {
     const auto i = static_cast<std::size_t>(t);
+    // δ_t = r_t + γ V(s′_t) − V(s_t)
+    const double delta = rollout.rewards[i] + gamma * next_value(rollout, t) - rollout.values[i];
     // A_t = δ_t + γλ A_{t+1}, the sum reset at an episode end (and at the rollout's end, where
     // V(s_T) already bootstraps δ_{T−1})
     const double next = ends(rollout, t) ? 0.0 : out.advantages[i + 1];
-    out.advantages[i] = delta[i] + gamma * lambda * next;
+    out.advantages[i] = delta + gamma * lambda * next;
     out.returns[i] = out.advantages[i] + rollout.values[i];
   }
+}
+
+GaeResult gae(const Rollout& rollout, double gamma, double lambda) {
+  GaeResult out;
+  gae(rollout, gamma, lambda, out);
   return out;
 }
 

@@ -70,6 +70,8 @@ struct GaeResult {
   std::vector<double> returns;     // A_t + V(s_t): the TD(λ) targets for the critic
 };
 GaeResult gae(const Rollout& rollout, double gamma, double lambda);
+// The same into `out`, reusing its vectors' storage (no allocation once they are large enough).
+void gae(const Rollout& rollout, double gamma, double lambda, GaeResult& out);
 
 // Advantages minus a baseline: returns[t] − values[t] (the REINFORCE-with-baseline weights).
 // Throws rl::InvalidOption if the sizes differ.

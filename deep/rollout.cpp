@@ -192,7 +192,8 @@ void RolloutCollector::compute_advantages(double gamma, double lambda) {
   for (int k = 0; k < num_envs_; ++k) {
     Rollout& r = env_rollouts_[static_cast<std::size_t>(k)];
     fill_rollout(*this, k, r);
-    const GaeResult g = gae(r, gamma, lambda);  // Schulman et al. 2016, eq. 16
+    GaeResult& g = gae_;
+    gae(r, gamma, lambda, g);  // Schulman et al. 2016, eq. 16
     for (int t = 0; t < num_steps_; ++t) {
       const int j = t * num_envs_ + k;
       batch_.advantages(j) = g.advantages[static_cast<std::size_t>(t)];

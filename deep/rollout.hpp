@@ -117,6 +117,7 @@ class RolloutCollector {
   std::vector<double> action_;  // one continuous action
   PredictBuffer value_buffer_;
   std::vector<Rollout> env_rollouts_;  // reused by compute_advantages
+  GaeResult gae_;                      // likewise
 };
 
 // Clipping by the global norm of several gradient vectors taken together (Pascanu et al. 2013),

@@ -94,7 +94,7 @@ OffPolicyRuns train_off_policy(rl::cli::Output& out, const Settings& s, std::uin
   OffPolicyRuns all;
   const bool quick = out.quick();
   const int every = quick ? 200 : s.eval_every;
-  const int steps = quick ? 600 : s.steps;
+  const int steps = quick ? 400 : s.steps;
   const rl::deep::TrainerOptions trainer{.epochs = std::max(1, steps / every),
                                          .steps_per_epoch = every,
                                          .test_episodes = quick ? 2 : s.eval_episodes,
@@ -220,7 +220,7 @@ int run_lesson_actor_critic(int argc, char** argv) {
                   "torque u in [-2, 2],\nreward -(theta^2 + 0.1 theta'^2 + 0.001 u^2), 200 steps "
                   "an episode; the bar is a test mean of -200.\nEach learner: {} steps, tested "
                   "every {} steps on {} episodes with its mean action; gamma {}, tau {}, batch {}",
-                  out.quick() ? 600 : s.steps, out.quick() ? 200 : s.eval_every,
+                  out.quick() ? 400 : s.steps, out.quick() ? 200 : s.eval_every,
                   out.quick() ? 2 : s.eval_episodes, number(s.gamma), number(s.tau), s.batch));
   out.formula("DDPG: y = r + gamma (1 - d) Q'(s', mu'(s'));   actor: ascend Q(s, mu(s))");
   out.formula(

@@ -13,12 +13,14 @@
 #include <cstddef>
 #include <span>
 
+#include "deep/a2c.hpp"
 #include "deep/cartpole.hpp"
 #include "deep/ddpg.hpp"
 #include "deep/dqn.hpp"
 #include "deep/losses.hpp"
 #include "deep/mlp.hpp"
 #include "deep/optimizers.hpp"
+#include "deep/ppo.hpp"
 #include "deep/reinforce.hpp"
 #include "deep/sac.hpp"
 #include "deep/short_corridor.hpp"
@@ -220,6 +222,49 @@ TEST(OffPolicyLearners, NoAllocationPerStepAtSteadyState) {
   EXPECT_EQ((steady_state_mallocs<Ddpg, DdpgOptions>(ou)), 0) << "DDPG with OU noise";
   EXPECT_EQ((steady_state_mallocs<Td3, Td3Options>({})), 0) << "TD3";
   EXPECT_EQ((steady_state_mallocs<Sac, SacOptions>({})), 0) << "SAC";
+}
+
+}  // namespace
+}  // namespace rl::deep
+
+namespace rl::deep {
+namespace {
+
+// On-policy learners: after three warm-up rollouts, collecting a rollout of K×n steps, computing
+// its advantages (GAE) and running the updates must not call malloc (PPO: 4 epochs × 4
+// minibatches; A2C: one update per rollout).
+TEST(OnPolicyLearners, NoAllocationPerRolloutAtSteadyState) {
+  if (!RL_COUNT_MALLOC) GTEST_SKIP() << "malloc is not counted in this build (sanitizer)";
+  PpoOptions p;
+  p.num_envs = 4;
+  p.num_steps = 64;
+  p.total_steps = 1'000'000;
+  Rng rng = make_rng(5);
+  Ppo ppo(p, rng);
+  auto ppo_rollout = [&] {
+    ppo.collector().collect(ppo.policy(), ppo.value(), rng, p.num_steps);
+    ppo.update_rollout(rng);
+  };
+  for (int i = 0; i < 3; ++i) ppo_rollout();
+  EXPECT_EQ(mallocs_of([&] {
+              for (int i = 0; i < 5; ++i) ppo_rollout();
+            }),
+            0)
+      << "PPO";
+
+  A2cOptions a;
+  A2c a2c(a, rng);
+  auto a2c_rollout = [&] {
+    a2c.collector().collect(a2c.policy(), a2c.value(), rng, a.num_steps);
+    a2c.collector().compute_advantages(a.gamma, a.gae_lambda);
+    a2c.update(a2c.collector().batch());
+  };
+  for (int i = 0; i < 3; ++i) a2c_rollout();
+  EXPECT_EQ(mallocs_of([&] {
+              for (int i = 0; i < 20; ++i) a2c_rollout();
+            }),
+            0)
+      << "A2C";
 }
 
 }  // namespace
