@@ -95,7 +95,7 @@ OffPolicyRuns train_off_policy(rl::cli::Output& out, const Settings& s, std::uin
   const bool quick = out.quick();
   const int every = quick ? 200 : s.eval_every;
   const int steps = quick ? 400 : s.steps;
-  const rl::deep::TrainerOptions trainer{.epochs = std::max(1, steps / every),
+  const rl::deep::TrainerOptions trainer{.epochs = (steps + every - 1) / every,
                                          .steps_per_epoch = every,
                                          .test_episodes = quick ? 2 : s.eval_episodes,
                                          .test_seed = rl::derive_seed(seed, kTest),
@@ -135,7 +135,7 @@ PolicyRun train_ppo(rl::cli::Output& out, const Settings& s, std::uint64_t seed)
   rl::deep::Ppo ppo(o, rng);
   Pendulum test_env;
   return rl::cli::run_policy_training(out, ppo, test_env, rng,
-                                      {.epochs = std::max(1, steps / every),
+                                      {.epochs = (steps + every - 1) / every,
                                        .steps_per_epoch = every,
                                        .test_episodes = quick ? 2 : s.eval_episodes,
                                        .test_seed = rl::derive_seed(seed, kTest),
@@ -195,7 +195,9 @@ int run_lesson_actor_critic(int argc, char** argv) {
                          "Off-policy actor-critic on Pendulum-v1: DDPG, TD3 and SAC, against "
                          "on-policy PPO");
   Settings s;
-  app.add_count("--steps", s.steps, "Training steps of DDPG, TD3 and SAC", 1, 10'000'000);
+  app.add_count("--steps", s.steps,
+                "Training steps of DDPG, TD3 and SAC (rounded up to whole --eval-every intervals)",
+                1, 10'000'000);
   app.add_count("--eval-every", s.eval_every, "Test the mean action every N steps", 1, 10'000'000);
   app.add_count("--eval-episodes", s.eval_episodes, "Test episodes per checkpoint", 1, 10000);
   app.add_choice("--show", s.show, "Learner whose value and torque are drawn",

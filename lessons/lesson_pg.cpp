@@ -176,6 +176,10 @@ PolicyRun train_reinforce(rl::cli::Output& out, rl::deep::Reinforce& agent, Rng&
     r.episode_ends.insert(r.episode_ends.end(), chunk.episode_ends.begin(),
                           chunk.episode_ends.end());
     bar.advance();
+    if (out.trace())
+      out.line(rl::cli::trace_line(fmt::format("{} episode {}", agent.name(), e),
+                                   agent.steps_done(), chunk.stats,
+                                   std::numeric_limits<double>::quiet_NaN()));
     if (e % every != 0 && e != episodes) continue;
     rl::deep::EpochRecord record;
     record.epoch = static_cast<int>(r.epochs.size()) + 1;
@@ -250,15 +254,15 @@ CartPoleRuns train_cartpole(rl::cli::Output& out, const Settings& s, std::uint64
     rl::deep::A2c a2c(o, rng);
     CartPole test_env;
     const int steps = quick ? 2000 : s.a2c_steps;
-    all.runs.push_back(rl::cli::run_policy_training(out, a2c, test_env, rng,
-                                                    {.epochs = std::max(1, steps / every_steps),
-                                                     .steps_per_epoch = every_steps,
-                                                     .test_episodes = test_episodes,
-                                                     .test_seed = test_seed,
-                                                     .stop_at_score = stop_at,
-                                                     .csv_path = {}},
-                                                    "CartPole-v1", true,
-                                                    fmt::format("a2c-seed{}", seed)));
+    all.runs.push_back(
+        rl::cli::run_policy_training(out, a2c, test_env, rng,
+                                     {.epochs = (steps + every_steps - 1) / every_steps,
+                                      .steps_per_epoch = every_steps,
+                                      .test_episodes = test_episodes,
+                                      .test_seed = test_seed,
+                                      .stop_at_score = stop_at,
+                                      .csv_path = {}},
+                                     "CartPole-v1", true, fmt::format("a2c-seed{}", seed)));
   }
   {
     rl::deep::PpoOptions o;
@@ -269,15 +273,15 @@ CartPoleRuns train_cartpole(rl::cli::Output& out, const Settings& s, std::uint64
     Rng rng = rl::make_rng(seed, kPpo);
     all.ppo = std::make_unique<rl::deep::Ppo>(o, rng);
     CartPole test_env;
-    all.runs.push_back(rl::cli::run_policy_training(out, *all.ppo, test_env, rng,
-                                                    {.epochs = std::max(1, steps / every_steps),
-                                                     .steps_per_epoch = every_steps,
-                                                     .test_episodes = test_episodes,
-                                                     .test_seed = test_seed,
-                                                     .stop_at_score = stop_at,
-                                                     .csv_path = {}},
-                                                    "CartPole-v1", true,
-                                                    fmt::format("ppo-seed{}", seed)));
+    all.runs.push_back(
+        rl::cli::run_policy_training(out, *all.ppo, test_env, rng,
+                                     {.epochs = (steps + every_steps - 1) / every_steps,
+                                      .steps_per_epoch = every_steps,
+                                      .test_episodes = test_episodes,
+                                      .test_seed = test_seed,
+                                      .stop_at_score = stop_at,
+                                      .csv_path = {}},
+                                     "CartPole-v1", true, fmt::format("ppo-seed{}", seed)));
   }
   return all;
 }
@@ -497,8 +501,12 @@ int run_lesson_pg(int argc, char** argv) {
   app.add_choice("--section", s.section, "Only this section",
                  {"all", "corridor", "cartpole", "clip"});
   app.add_count("--episodes", s.episodes, "REINFORCE training episodes on CartPole", 1, 100000);
-  app.add_count("--a2c-steps", s.a2c_steps, "A2C training steps on CartPole", 1, 100'000'000);
-  app.add_count("--ppo-steps", s.ppo_steps, "PPO training steps on CartPole", 1, 100'000'000);
+  app.add_count("--a2c-steps", s.a2c_steps,
+                "A2C training steps on CartPole (rounded up to whole --eval-every intervals)", 1,
+                100'000'000);
+  app.add_count("--ppo-steps", s.ppo_steps,
+                "PPO training steps on CartPole (rounded up to whole --eval-every intervals)", 1,
+                100'000'000);
   app.add_count("--eval-every-episodes", s.eval_every_episodes,
                 "REINFORCE: test the greedy policy every N episodes", 1, 100000);
   app.add_count("--eval-every", s.eval_every_steps, "A2C, PPO: test every N steps", 1, 10'000'000);

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include "lessons/text/progress.hpp"
 
@@ -23,11 +25,28 @@ PolicyRun run_policy_training(Output& out, deep::PolicyLearner& learner,
                         static_cast<long long>(o.epochs) * o.steps_per_epoch, !out.quick(),
                         out.style().unicode);
   const auto start = std::chrono::steady_clock::now();
-  run.result = deep::train_policy(
-      learner, test_env, rng, o, [&](const deep::EpochRecord&) { bar.advance(o.steps_per_epoch); });
+  run.result = deep::train_policy(learner, test_env, rng, o, [&](const deep::EpochRecord& e) {
+    bar.advance(o.steps_per_epoch);
+    if (out.trace())
+      out.line(trace_line(fmt::format("{} epoch {}", run.name, e.epoch), e.steps, e.stats,
+                          e.test.mean_return));
+  });
   bar.finish();
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
+}
+
+std::string trace_line(const std::string& label, long long steps, const deep::UpdateStats& s,
+                       double test_mean) {
+  std::string line = fmt::format("  {}  step {:>7}  updates {:>6}", label, steps, s.updates);
+  const std::pair<const char*, double> fields[] = {
+      {"policy loss", s.policy_loss},   {"value loss", s.value_loss},
+      {"entropy", s.entropy},           {"approx KL", s.approx_kl},
+      {"clip frac", s.clip_fraction},   {"beta", s.kl_coefficient},
+      {"alpha", s.entropy_coefficient}, {"test", test_mean}};
+  for (const auto& [name, value] : fields)
+    if (!std::isnan(value)) line += fmt::format("  {} {:.4g}", name, value);
+  return line;
 }
 
 std::vector<double> moving_average(const std::vector<double>& y, int width) {

@@ -30,6 +30,11 @@ PolicyRun run_policy_training(Output& out, deep::PolicyLearner& learner,
                               const deep::TrainerOptions& options, const std::string& task,
                               bool on_policy, const std::string& file_stem);
 
+// The --trace line of one train() call: its label, the learner's step count, the number of
+// updates and every statistic the learner reports (NaN ones left out), and a test mean if not NaN.
+std::string trace_line(const std::string& label, long long steps, const deep::UpdateStats& stats,
+                       double test_mean);
+
 // Mean of the last `width` values up to each point (fewer at the start).
 std::vector<double> moving_average(const std::vector<double>& y, int width);
 
