@@ -73,7 +73,7 @@ struct OffPolicyRuns {
 // learner's defaults) and appends its run.
 template <class Learner, class Options>
 std::unique_ptr<Learner> train_learner(rl::cli::Output& out, const Settings& s, Options options,
-                                       std::uint64_t seed, Stream stream,
+                                       std::uint64_t seed, int seed_number, Stream stream,
                                        const rl::deep::TrainerOptions& trainer, long long warmup,
                                        Pendulum& test_env, std::vector<PolicyRun>& runs) {
   options.gamma = s.gamma;
@@ -86,11 +86,14 @@ std::unique_ptr<Learner> train_learner(rl::cli::Output& out, const Settings& s, 
   std::transform(stem.begin(), stem.end(), stem.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   runs.push_back(rl::cli::run_policy_training(out, *learner, test_env, rng, trainer, "Pendulum-v1",
-                                              false, fmt::format("{}-seed{}", stem, seed)));
+                                              false, fmt::format("{}-seed{}", stem, seed_number)));
   return learner;
 }
 
-OffPolicyRuns train_off_policy(rl::cli::Output& out, const Settings& s, std::uint64_t seed) {
+// Seed number k (1, 2, ...) trains from derive_seed(--seed, k − 1).
+OffPolicyRuns train_off_policy(rl::cli::Output& out, const Settings& s, int seed_number) {
+  const std::uint64_t seed =
+      rl::derive_seed(out.seed(), static_cast<std::uint64_t>(seed_number - 1));
   OffPolicyRuns all;
   const bool quick = out.quick();
   const int every = quick ? 200 : s.eval_every;
@@ -104,16 +107,17 @@ OffPolicyRuns train_off_policy(rl::cli::Output& out, const Settings& s, std::uin
   // --quick: a short warm-up so that a few updates happen.
   const long long warmup = std::max<long long>(quick ? 200 : 1000, s.batch);
   Pendulum test_env;
-  all.ddpg = train_learner<rl::deep::Ddpg>(out, s, rl::deep::DdpgOptions{}, seed, kDdpg, trainer,
-                                           warmup, test_env, all.runs);
-  all.td3 = train_learner<rl::deep::Td3>(out, s, rl::deep::Td3Options{}, seed, kTd3, trainer,
-                                         warmup, test_env, all.runs);
-  all.sac = train_learner<rl::deep::Sac>(out, s, rl::deep::SacOptions{}, seed, kSac, trainer,
-                                         warmup, test_env, all.runs);
+  all.ddpg = train_learner<rl::deep::Ddpg>(out, s, rl::deep::DdpgOptions{}, seed, seed_number,
+                                           kDdpg, trainer, warmup, test_env, all.runs);
+  all.td3 = train_learner<rl::deep::Td3>(out, s, rl::deep::Td3Options{}, seed, seed_number, kTd3,
+                                         trainer, warmup, test_env, all.runs);
+  all.sac = train_learner<rl::deep::Sac>(out, s, rl::deep::SacOptions{}, seed, seed_number, kSac,
+                                         trainer, warmup, test_env, all.runs);
   return all;
 }
 
-PolicyRun train_ppo(rl::cli::Output& out, const Settings& s, std::uint64_t seed) {
+PolicyRun train_ppo(rl::cli::Output& out, const Settings& s) {
+  const std::uint64_t seed = rl::derive_seed(out.seed(), 0);  // as seed number 1
   const bool quick = out.quick();
   const int every = quick ? 512 : s.eval_every;
   const int steps = quick ? 1024 : (s.ppo_steps > 0 ? s.ppo_steps : s.steps);
@@ -141,8 +145,7 @@ PolicyRun train_ppo(rl::cli::Output& out, const Settings& s, std::uint64_t seed)
                                        .test_seed = rl::derive_seed(seed, kTest),
                                        .stop_at_score = std::numeric_limits<double>::infinity(),
                                        .csv_path = {}},
-                                      "Pendulum-v1", true,
-                                      fmt::format("ppo-pendulum-seed{}", seed));
+                                      "Pendulum-v1", true, std::string("ppo-pendulum-seed1"));
 }
 
 // V(s) = Q(s, μ(s)) and μ(s) over θ (columns, upright at 0) and θ̇ (rows) for one learner.
@@ -236,13 +239,12 @@ int run_lesson_actor_critic(int argc, char** argv) {
   std::vector<std::vector<PolicyRun>> per_seed;
   OffPolicyRuns first;
   for (int k = 0; k < seeds; ++k) {
-    const std::uint64_t seed = rl::derive_seed(out.seed(), static_cast<std::uint64_t>(k));
-    OffPolicyRuns runs = train_off_policy(out, s, seed);
+    OffPolicyRuns runs = train_off_policy(out, s, k + 1);
     per_seed.push_back(runs.runs);
     if (k == 0) first = std::move(runs);
   }
   std::vector<PolicyRun> runs = first.runs;
-  if (s.on_policy) runs.push_back(train_ppo(out, s, rl::derive_seed(out.seed(), 0)));
+  if (s.on_policy) runs.push_back(train_ppo(out, s));
 
   std::vector<rl::text::Series> curves;
   for (const PolicyRun& r : runs) curves.push_back(rl::cli::test_curve(r.name, r.result));

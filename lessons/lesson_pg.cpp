@@ -226,7 +226,10 @@ struct CartPoleRuns {
 };
 
 // One seed of all four learners.
-CartPoleRuns train_cartpole(rl::cli::Output& out, const Settings& s, std::uint64_t seed) {
+// Seed number k (1, 2, ...) trains from derive_seed(--seed, k − 1).
+CartPoleRuns train_cartpole(rl::cli::Output& out, const Settings& s, int seed_number) {
+  const std::uint64_t seed =
+      rl::derive_seed(out.seed(), static_cast<std::uint64_t>(seed_number - 1));
   CartPoleRuns all;
   const bool quick = out.quick();
   const int episodes = quick ? 20 : s.episodes;
@@ -262,7 +265,7 @@ CartPoleRuns train_cartpole(rl::cli::Output& out, const Settings& s, std::uint64
                                       .test_seed = test_seed,
                                       .stop_at_score = stop_at,
                                       .csv_path = {}},
-                                     "CartPole-v1", true, fmt::format("a2c-seed{}", seed)));
+                                     "CartPole-v1", true, fmt::format("a2c-seed{}", seed_number)));
   }
   {
     rl::deep::PpoOptions o;
@@ -281,7 +284,7 @@ CartPoleRuns train_cartpole(rl::cli::Output& out, const Settings& s, std::uint64
                                       .test_seed = test_seed,
                                       .stop_at_score = stop_at,
                                       .csv_path = {}},
-                                     "CartPole-v1", true, fmt::format("ppo-seed{}", seed)));
+                                     "CartPole-v1", true, fmt::format("ppo-seed{}", seed_number)));
   }
   return all;
 }
@@ -346,8 +349,7 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
   std::vector<std::vector<PolicyRun>> per_seed;
   CartPoleRuns first;
   for (int k = 0; k < seeds; ++k) {
-    const std::uint64_t seed = rl::derive_seed(out.seed(), static_cast<std::uint64_t>(k));
-    CartPoleRuns runs = train_cartpole(out, s, seed);
+    CartPoleRuns runs = train_cartpole(out, s, k + 1);
     per_seed.push_back(runs.runs);
     if (k == 0) first = std::move(runs);
   }
