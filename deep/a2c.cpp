@@ -8,45 +8,33 @@
 #include <limits>
 #include <string>
 
+#include "deep/option_check.hpp"
 #include "mdp/errors.hpp"
 
 namespace rl::deep {
 namespace {
 
 const A2cOptions& checked(const A2cOptions& o) {
-  auto fail = [](const std::string& what) { throw InvalidOption("A2cOptions: " + what); };
-  auto positive = [&](const char* name, double v) {
-    if (!(v > 0.0) || !std::isfinite(v))
-      fail(fmt::format("{} must be finite and > 0, got {}", name, v));
-  };
-  auto non_negative = [&](const char* name, double v) {
-    if (!(v >= 0.0) || !std::isfinite(v))
-      fail(fmt::format("{} must be finite and >= 0, got {}", name, v));
-  };
-  auto unit = [&](const char* name, double v) {
-    if (!(v >= 0.0 && v <= 1.0)) fail(fmt::format("{} must be in [0, 1], got {}", name, v));
-  };
-  if (o.num_envs < 1) fail(fmt::format("num_envs must be >= 1, got {}", o.num_envs));
-  if (o.num_steps < 1) fail(fmt::format("num_steps must be >= 1, got {}", o.num_steps));
-  for (const int h : o.hidden_sizes) {
-    if (h < 1) fail(fmt::format("hidden_sizes must all be >= 1, got {}", h));
-  }
-  unit("gamma", o.gamma);
-  unit("gae_lambda", o.gae_lambda);
-  positive("learning_rate", o.learning_rate);
+  const OptionCheck check("A2cOptions");
+  check.at_least("num_envs", o.num_envs, 1);
+  check.at_least("num_steps", o.num_steps, 1);
+  check.hidden_sizes("hidden_sizes", o.hidden_sizes);
+  check.unit("gamma", o.gamma);
+  check.unit("gae_lambda", o.gae_lambda);
+  check.positive("learning_rate", o.learning_rate);
   if (!(o.rmsprop_decay >= 0.0 && o.rmsprop_decay < 1.0)) {
-    fail(fmt::format("rmsprop_decay must be in [0, 1), got {}", o.rmsprop_decay));
+    check.fail(fmt::format("rmsprop_decay must be in [0, 1), got {}", o.rmsprop_decay));
   }
-  positive("optimizer_epsilon", o.optimizer_epsilon);
-  non_negative("value_coefficient", o.value_coefficient);
-  non_negative("entropy_coefficient", o.entropy_coefficient);
-  non_negative("max_grad_norm (0: no clipping)", o.max_grad_norm);
-  positive("value_learning_rate", o.value_learning_rate);
+  check.positive("optimizer_epsilon", o.optimizer_epsilon);
+  check.non_negative("value_coefficient", o.value_coefficient);
+  check.non_negative("entropy_coefficient", o.entropy_coefficient);
+  check.non_negative("max_grad_norm (0: no clipping)", o.max_grad_norm);
+  check.positive("value_learning_rate", o.value_learning_rate);
   if (!(o.initial_log_std >= -20.0 && o.initial_log_std <= 2.0)) {
-    fail(fmt::format("initial_log_std must be in [-20, 2], got {}", o.initial_log_std));
+    check.fail(fmt::format("initial_log_std must be in [-20, 2], got {}", o.initial_log_std));
   }
   if (!(o.policy_output_scale > 0.0 && o.policy_output_scale <= 1.0)) {
-    fail(fmt::format("policy_output_scale must be in (0, 1], got {}", o.policy_output_scale));
+    check.fail(fmt::format("policy_output_scale must be in (0, 1], got {}", o.policy_output_scale));
   }
   return o;
 }
@@ -61,34 +49,20 @@ std::unique_ptr<Optimizer> make_optimizer(const A2cOptions& o, Eigen::Index n, d
                                 AdamOptions{.learning_rate = lr, .epsilon = o.optimizer_epsilon});
 }
 
-std::vector<int> with_ends(int inputs, const std::vector<int>& hidden, int outputs) {
-  std::vector<int> sizes{inputs};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(outputs);
-  return sizes;
-}
-
 }  // namespace
 
 A2c::A2c(const A2cOptions& options, Rng& rng)
     : options_(checked(options)),
       collector_(options_.environment, options_.num_envs, options_.num_steps,
                  options_.continuous_actions),
-      policy_(
-          StochasticPolicyOptions{
-              .layer_sizes =
-                  with_ends(collector_.environment(0).observation_size(), options_.hidden_sizes,
-                            options_.continuous_actions ? collector_.environment(0).action_size()
-                                                        : collector_.environment(0).num_actions()),
-              .hidden = options_.hidden,
-              .continuous = options_.continuous_actions,
-              .initial_log_std = options_.initial_log_std,
-              .output_scale = options_.policy_output_scale},
-          rng),
-      value_(
-          MlpOptions{.layer_sizes = with_ends(policy_.observation_size(), options_.hidden_sizes, 1),
-                     .hidden = options_.hidden},
-          rng) {
+      policy_(policy_options_for(collector_.environment(0), options_.continuous_actions,
+                                 options_.hidden_sizes, options_.hidden, options_.initial_log_std,
+                                 options_.policy_output_scale),
+              rng),
+      value_(MlpOptions{.layer_sizes =
+                            mlp_layer_sizes(policy_.observation_size(), options_.hidden_sizes, 1),
+                        .hidden = options_.hidden},
+             rng) {
   const double value_lr =
       options_.separate_optimizers ? options_.value_learning_rate : options_.learning_rate;
   policy_optimizer_ =

@@ -55,9 +55,7 @@ void stack_critic_input(const Eigen::Ref<const Eigen::MatrixXd>& obs,
 
 MlpOptions critic_network(int obs_size, int action_size, const std::vector<int>& hidden) {
   MlpOptions m;
-  m.layer_sizes.push_back(obs_size + action_size);
-  m.layer_sizes.insert(m.layer_sizes.end(), hidden.begin(), hidden.end());
-  m.layer_sizes.push_back(1);
+  m.layer_sizes = mlp_layer_sizes(obs_size + action_size, hidden, 1);
   m.hidden = Activation::relu;
   m.output = Activation::identity;
   return m;
@@ -66,9 +64,7 @@ MlpOptions critic_network(int obs_size, int action_size, const std::vector<int>&
 MlpOptions deterministic_actor_network(int obs_size, int action_size,
                                        const std::vector<int>& hidden) {
   MlpOptions m;
-  m.layer_sizes.push_back(obs_size);
-  m.layer_sizes.insert(m.layer_sizes.end(), hidden.begin(), hidden.end());
-  m.layer_sizes.push_back(action_size);
+  m.layer_sizes = mlp_layer_sizes(obs_size, hidden, action_size);
   m.hidden = Activation::relu;
   m.output = Activation::tanh;  // y ∈ (−1, 1)^D, then a = c + h ⊙ y
   return m;
@@ -134,34 +130,6 @@ UpdateStats UpdateStatsSum::mean(bool has_entropy) const {
     }
   }
   return s;
-}
-
-void OptionCheck::fail(const std::string& what) const {
-  throw InvalidOption(who_ + ": " + what);
-}
-
-void OptionCheck::positive(const char* name, double v) const {
-  if (!(v > 0.0) || !std::isfinite(v))
-    fail(fmt::format("{} must be finite and > 0, got {}", name, v));
-}
-
-void OptionCheck::non_negative(const char* name, double v) const {
-  if (!(v >= 0.0) || !std::isfinite(v))
-    fail(fmt::format("{} must be finite and >= 0, got {}", name, v));
-}
-
-void OptionCheck::unit(const char* name, double v) const {
-  if (!(v >= 0.0 && v <= 1.0)) fail(fmt::format("{} must be in [0, 1], got {}", name, v));
-}
-
-void OptionCheck::at_least(const char* name, long long v, long long min) const {
-  if (v < min) fail(fmt::format("{} must be >= {}, got {}", name, min, v));
-}
-
-void OptionCheck::hidden_sizes(const char* name, const std::vector<int>& sizes) const {
-  for (const int n : sizes) {
-    if (n < 1) fail(fmt::format("{} must all be >= 1, got {{{}}}", name, fmt::join(sizes, ", ")));
-  }
 }
 
 }  // namespace rl::deep

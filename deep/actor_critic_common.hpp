@@ -23,6 +23,7 @@
 #include "deep/control_environment.hpp"
 #include "deep/mlp.hpp"
 #include "deep/optimizers.hpp"
+#include "deep/option_check.hpp"
 #include "deep/policy_trainer.hpp"
 
 namespace rl::deep {
@@ -98,21 +99,6 @@ struct UpdateStatsSum {
     policy_loss += loss;
   }
   UpdateStats mean(bool has_entropy) const;  // NaN for quantities without any update
-};
-
-// Validation messages: "<who>: <name> must be <rule>, got <value>" (rl::InvalidOption).
-class OptionCheck {
- public:
-  explicit OptionCheck(std::string who) : who_(std::move(who)) {}
-  [[noreturn]] void fail(const std::string& what) const;
-  void positive(const char* name, double v) const;      // finite, > 0
-  void non_negative(const char* name, double v) const;  // finite, ≥ 0
-  void unit(const char* name, double v) const;          // in [0, 1]
-  void at_least(const char* name, long long v, long long min) const;
-  void hidden_sizes(const char* name, const std::vector<int>& sizes) const;  // each ≥ 1
-
- private:
-  std::string who_;
 };
 
 }  // namespace rl::deep

@@ -454,4 +454,11 @@ void Mlp::load_parameters(const std::string& path) {
   params_ = params;
 }
 
+std::vector<int> mlp_layer_sizes(int inputs, const std::vector<int>& hidden, int outputs) {
+  std::vector<int> sizes{inputs};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(outputs);
+  return sizes;
+}
+
 }  // namespace rl::deep

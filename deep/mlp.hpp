@@ -50,6 +50,9 @@ struct MlpOptions {
   std::vector<Activation> activations = {};
 };
 
+// {inputs, hidden..., outputs}: the layer_sizes of a network with these hidden layers.
+std::vector<int> mlp_layer_sizes(int inputs, const std::vector<int>& hidden, int outputs);
+
 // Scratch space for the allocation-free single-sample predict().
 // Its contents are an implementation detail: each layer's output, sized on first use.
 struct PredictBuffer {

@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "deep/option_check.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
 
@@ -32,59 +33,37 @@ void check_sample(const char* fn, double ratio, double advantage, double epsilon
 }
 
 const PpoOptions& checked(const PpoOptions& o) {
-  auto fail = [](const std::string& what) { throw InvalidOption("PpoOptions: " + what); };
-  auto positive = [&](const char* name, double v) {
-    if (!(v > 0.0) || !std::isfinite(v)) {
-      fail(fmt::format("{} must be finite and > 0, got {}", name, v));
-    }
-  };
-  auto non_negative = [&](const char* name, double v) {
-    if (!(v >= 0.0) || !std::isfinite(v)) {
-      fail(fmt::format("{} must be finite and >= 0, got {}", name, v));
-    }
-  };
-  auto unit = [&](const char* name, double v) {
-    if (!(v >= 0.0 && v <= 1.0)) fail(fmt::format("{} must be in [0, 1], got {}", name, v));
-  };
-  if (o.num_envs < 1) fail(fmt::format("num_envs must be >= 1, got {}", o.num_envs));
-  if (o.num_steps < 1) fail(fmt::format("num_steps must be >= 1, got {}", o.num_steps));
-  if (o.epochs < 1) fail(fmt::format("epochs must be >= 1, got {}", o.epochs));
+  const OptionCheck check("PpoOptions");
+  check.at_least("num_envs", o.num_envs, 1);
+  check.at_least("num_steps", o.num_steps, 1);
+  check.at_least("epochs", o.epochs, 1);
   const long long n = static_cast<long long>(o.num_envs) * o.num_steps;
   if (o.num_minibatches < 1 || o.num_minibatches > n || n % o.num_minibatches != 0) {
-    fail(fmt::format(
+    check.fail(fmt::format(
         "num_minibatches must be in [1, num_envs * num_steps = {}] and divide it, got {}", n,
         o.num_minibatches));
   }
-  for (const int h : o.hidden_sizes) {
-    if (h < 1) fail(fmt::format("hidden_sizes must all be >= 1, got {}", h));
-  }
-  unit("gamma", o.gamma);
-  unit("gae_lambda", o.gae_lambda);
+  check.hidden_sizes("hidden_sizes", o.hidden_sizes);
+  check.unit("gamma", o.gamma);
+  check.unit("gae_lambda", o.gae_lambda);
   if (!(o.clip_epsilon > 0.0 && o.clip_epsilon < 1.0)) {
-    fail(fmt::format("clip_epsilon must be in (0, 1), got {}", o.clip_epsilon));
+    check.fail(fmt::format("clip_epsilon must be in (0, 1), got {}", o.clip_epsilon));
   }
-  positive("kl_target", o.kl_target);
-  positive("initial_kl_coefficient", o.initial_kl_coefficient);
-  non_negative("value_coefficient", o.value_coefficient);
-  non_negative("entropy_coefficient", o.entropy_coefficient);
-  positive("learning_rate", o.learning_rate);
-  positive("adam_epsilon", o.adam_epsilon);
-  if (o.total_steps < 1) fail(fmt::format("total_steps must be >= 1, got {}", o.total_steps));
-  non_negative("max_grad_norm (0: no clipping)", o.max_grad_norm);
+  check.positive("kl_target", o.kl_target);
+  check.positive("initial_kl_coefficient", o.initial_kl_coefficient);
+  check.non_negative("value_coefficient", o.value_coefficient);
+  check.non_negative("entropy_coefficient", o.entropy_coefficient);
+  check.positive("learning_rate", o.learning_rate);
+  check.positive("adam_epsilon", o.adam_epsilon);
+  check.at_least("total_steps", o.total_steps, 1);
+  check.non_negative("max_grad_norm (0: no clipping)", o.max_grad_norm);
   if (!(o.initial_log_std >= -20.0 && o.initial_log_std <= 2.0)) {
-    fail(fmt::format("initial_log_std must be in [-20, 2], got {}", o.initial_log_std));
+    check.fail(fmt::format("initial_log_std must be in [-20, 2], got {}", o.initial_log_std));
   }
   if (!(o.policy_output_scale > 0.0 && o.policy_output_scale <= 1.0)) {
-    fail(fmt::format("policy_output_scale must be in (0, 1], got {}", o.policy_output_scale));
+    check.fail(fmt::format("policy_output_scale must be in (0, 1], got {}", o.policy_output_scale));
   }
   return o;
-}
-
-std::vector<int> with_ends(int inputs, const std::vector<int>& hidden, int outputs) {
-  std::vector<int> sizes{inputs};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(outputs);
-  return sizes;
 }
 
 }  // namespace
@@ -122,21 +101,14 @@ Ppo::Ppo(const PpoOptions& options, Rng& rng)
     : options_(checked(options)),
       collector_(options_.environment, options_.num_envs, options_.num_steps,
                  options_.continuous_actions),
-      policy_(
-          StochasticPolicyOptions{
-              .layer_sizes =
-                  with_ends(collector_.environment(0).observation_size(), options_.hidden_sizes,
-                            options_.continuous_actions ? collector_.environment(0).action_size()
-                                                        : collector_.environment(0).num_actions()),
-              .hidden = options_.hidden,
-              .continuous = options_.continuous_actions,
-              .initial_log_std = options_.initial_log_std,
-              .output_scale = options_.policy_output_scale},
-          rng),
-      value_(
-          MlpOptions{.layer_sizes = with_ends(policy_.observation_size(), options_.hidden_sizes, 1),
-                     .hidden = options_.hidden},
-          rng),
+      policy_(policy_options_for(collector_.environment(0), options_.continuous_actions,
+                                 options_.hidden_sizes, options_.hidden, options_.initial_log_std,
+                                 options_.policy_output_scale),
+              rng),
+      value_(MlpOptions{.layer_sizes =
+                            mlp_layer_sizes(policy_.observation_size(), options_.hidden_sizes, 1),
+                        .hidden = options_.hidden},
+             rng),
       policy_adam_(policy_.network().num_parameters(),
                    {.learning_rate = options_.learning_rate, .epsilon = options_.adam_epsilon}),
       value_adam_(value_.num_parameters(),

@@ -313,11 +313,9 @@ std::unique_ptr<ControlEnvironment> make_environment(const ReinforceOptions& o) 
 }
 
 MlpOptions network(int inputs, const std::vector<int>& hidden, int outputs, Activation f) {
-  MlpOptions m{.hidden = f, .output = Activation::identity};
-  m.layer_sizes.push_back(inputs);
-  m.layer_sizes.insert(m.layer_sizes.end(), hidden.begin(), hidden.end());
-  m.layer_sizes.push_back(outputs);
-  return m;
+  return {.layer_sizes = mlp_layer_sizes(inputs, hidden, outputs),
+          .hidden = f,
+          .output = Activation::identity};
 }
 
 }  // namespace

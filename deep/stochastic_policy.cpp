@@ -202,4 +202,15 @@ void StochasticPolicy::backward(const Eigen::Ref<const Eigen::VectorXd>& log_pro
   net_.backward(output_gradient_);
 }
 
+StochasticPolicyOptions policy_options_for(const ControlEnvironment& env, bool continuous,
+                                           const std::vector<int>& hidden_sizes, Activation hidden,
+                                           double initial_log_std, double output_scale) {
+  const int outputs = continuous ? env.action_size() : env.num_actions();
+  return {.layer_sizes = mlp_layer_sizes(env.observation_size(), hidden_sizes, outputs),
+          .hidden = hidden,
+          .continuous = continuous,
+          .initial_log_std = initial_log_std,
+          .output_scale = output_scale};
+}
+
 }  // namespace rl::deep

@@ -28,6 +28,7 @@
 #include <span>
 #include <vector>
 
+#include "deep/control_environment.hpp"
 #include "deep/mlp.hpp"
 #include "mdp/types.hpp"
 
@@ -45,6 +46,12 @@ struct StochasticPolicyOptions {
   // (OpenAI baselines, CleanRL, SB3) do with their 0.01-gain orthogonal initialisation.
   double output_scale = 0.01;
 };
+
+// The options of a policy for `env`: the hidden layers on top of its observation, then K logits
+// (discrete actions) or the D-dimensional Gaussian mean (continuous actions).
+StochasticPolicyOptions policy_options_for(const ControlEnvironment& env, bool continuous,
+                                           const std::vector<int>& hidden_sizes, Activation hidden,
+                                           double initial_log_std, double output_scale);
 
 // One sampled action.
 struct PolicySample {
