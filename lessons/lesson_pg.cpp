@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,6 @@
 #include "lessons/cli/policy_training.hpp"
 #include "lessons/cli/registry.hpp"
 #include "lessons/text/chart.hpp"
-#include "lessons/text/progress.hpp"
 #include "lessons/text/surface.hpp"
 #include "lessons/text/table.hpp"
 #include "mdp/errors.hpp"
@@ -155,56 +155,69 @@ void print_corridor(rl::cli::Output& out, const Settings& s) {
 // ---------------------------------------------------------------------------------------------
 // 2. CartPole: REINFORCE ± baseline, A2C, PPO
 
-// REINFORCE counts in episodes: one train(1) call runs one whole episode (and its update). Every
-// `every` episodes the greedy policy is tested; the record has the trainer's shape, so the
-// chart and the table treat it like the step-based learners.
-PolicyRun train_reinforce(rl::cli::Output& out, rl::deep::Reinforce& agent, Rng& rng, int episodes,
-                          int every, int test_episodes, std::uint64_t test_seed) {
-  PolicyRun run{.name = agent.name(), .task = "CartPole-v1", .on_policy = true, .result = {}};
-  rl::deep::TrainerResult& r = run.result;
-  r.best_mean = -std::numeric_limits<double>::infinity();
-  CartPole test_env;
-  rl::text::ProgressBar bar(fmt::format("{} on CartPole-v1", agent.name()), episodes, !out.quick(),
-                            out.style().unicode);
-  const auto start = std::chrono::steady_clock::now();
-  for (int e = 1; e <= episodes; ++e) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const rl::deep::TrainingChunk chunk = agent.train(1, rng);
-    r.train_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.episode_returns.insert(r.episode_returns.end(), chunk.episode_returns.begin(),
-                             chunk.episode_returns.end());
-    r.episode_ends.insert(r.episode_ends.end(), chunk.episode_ends.begin(),
-                          chunk.episode_ends.end());
-    bar.advance();
-    if (out.trace())
-      out.line(rl::cli::trace_line(fmt::format("{} episode {}", agent.name(), e),
-                                   agent.steps_done(), chunk.stats,
-                                   std::numeric_limits<double>::quiet_NaN()));
-    if (e % every != 0 && e != episodes) continue;
-    rl::deep::EpochRecord record;
-    record.epoch = static_cast<int>(r.epochs.size()) + 1;
-    record.steps = agent.steps_done();
-    record.train_episodes = e;  // episodes so far
-    Rng test_rng = rl::make_rng(test_seed, static_cast<std::uint64_t>(record.epoch));
-    record.test = rl::deep::evaluate_policy(agent, test_env, test_episodes, test_rng);
-    if (record.test.mean_return > r.best_mean) {
-      r.best_mean = record.test.mean_return;
-      r.best_std = record.test.std_return;
-      r.best_epoch = record.epoch;
+// REINFORCE counts in episodes. This adapter lets the trainer count them: its train(k) runs k
+// whole episodes (Reinforce::train(1) runs one episode and its update), at most `budget` in all,
+// and with --trace prints each update.
+class EpisodeCounted final : public rl::deep::PolicyLearner {
+ public:
+  EpisodeCounted(rl::deep::Reinforce& agent, int budget, rl::cli::Output& out)
+      : agent_(agent), budget_(budget), out_(out) {}
+  std::string name() const override { return agent_.name(); }
+  rl::deep::TrainingChunk train(long long episodes, Rng& rng) override {
+    rl::deep::TrainingChunk all;
+    for (long long k = 0; k < episodes && done_ < budget_; ++k) {
+      const rl::deep::TrainingChunk c = agent_.train(1, rng);
+      ++done_;
+      all.steps += c.steps;
+      all.episode_returns.insert(all.episode_returns.end(), c.episode_returns.begin(),
+                                 c.episode_returns.end());
+      all.episode_ends.insert(all.episode_ends.end(), c.episode_ends.begin(), c.episode_ends.end());
+      all.stats = c.stats;  // of the last update
+      if (out_.trace())
+        out_.line(rl::cli::trace_line(fmt::format("{} episode {}", agent_.name(), done_),
+                                      agent_.steps_done(), c.stats,
+                                      std::numeric_limits<double>::quiet_NaN()));
     }
-    r.epochs.push_back(record);
+    return all;
   }
-  bar.finish();
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.steps_per_second = r.train_seconds > 0.0 ? agent.steps_done() / r.train_seconds : 0.0;
-  return run;
+  long long steps_done() const override { return agent_.steps_done(); }
+  bool continuous_actions() const override { return false; }
+  int test_action(std::span<const double> obs, std::span<double> action) override {
+    return agent_.test_action(obs, action);
+  }
+
+ private:
+  rl::deep::Reinforce& agent_;
+  int budget_;
+  int done_ = 0;
+  rl::cli::Output& out_;
+};
+
+// `episodes` training episodes, the greedy policy tested every `every` episodes.
+PolicyRun train_reinforce(rl::cli::Output& out, rl::deep::Reinforce& agent, Rng& rng, int episodes,
+                          int every, int test_episodes, std::uint64_t test_seed, int seed_number) {
+  EpisodeCounted learner(agent, episodes, out);
+  CartPole test_env;
+  std::string stem = agent.name() == "REINFORCE" ? "reinforce" : "reinforce-baseline";
+  return rl::cli::run_policy_training(out, learner, test_env, rng,
+                                      {.epochs = (episodes + every - 1) / every,
+                                       .steps_per_epoch = every,
+                                       .test_episodes = test_episodes,
+                                       .test_seed = test_seed,
+                                       .stop_at_score = std::numeric_limits<double>::infinity(),
+                                       .csv_path = {}},
+                                      "CartPole-v1", true,
+                                      fmt::format("{}-seed{}", stem, seed_number));
 }
 
-// The first test checkpoint at or above 475, in training episodes (REINFORCE's record keeps
-// the episode count in train_episodes), or −1.
+// The training episodes before the first test checkpoint at or above 475 (the sum of the
+// epochs' train_episodes up to it), or −1.
 int episodes_to_solve(const PolicyRun& run) {
-  for (const rl::deep::EpochRecord& e : run.result.epochs)
-    if (e.test.mean_return >= kSolved) return e.train_episodes;
+  int episodes = 0;
+  for (const rl::deep::EpochRecord& e : run.result.epochs) {
+    episodes += e.train_episodes;
+    if (e.test.mean_return >= kSolved) return episodes;
+  }
   return -1;
 }
 
@@ -243,8 +256,8 @@ CartPoleRuns train_cartpole(rl::cli::Output& out, const Settings& s, int seed_nu
     o.gamma = s.gamma;
     Rng rng = rl::make_rng(seed, baseline ? kBaseline : kReinforce);
     auto agent = std::make_unique<rl::deep::Reinforce>(o, rng);
-    all.runs.push_back(
-        train_reinforce(out, *agent, rng, episodes, every_episodes, test_episodes, test_seed));
+    all.runs.push_back(train_reinforce(out, *agent, rng, episodes, every_episodes, test_episodes,
+                                       test_seed, seed_number));
     if (baseline) all.reinforce = std::move(agent);
   }
 
