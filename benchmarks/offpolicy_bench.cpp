@@ -13,7 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include "deep/ddpg.hpp"
-#include "deep/dqn.hpp"  // FlushDenormals
+#include "deep/flush_denormals.hpp"
 #include "deep/sac.hpp"
 #include "deep/td3.hpp"
 #include "mdp/rng.hpp"

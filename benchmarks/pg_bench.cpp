@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "deep/a2c.hpp"
-#include "deep/dqn.hpp"  // FlushDenormals
+#include "deep/flush_denormals.hpp"
 #include "deep/ppo.hpp"
 #include "mdp/rng.hpp"
 

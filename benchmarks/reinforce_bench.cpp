@@ -17,7 +17,7 @@
 
 #include <optional>
 
-#include "deep/dqn.hpp"  // FlushDenormals
+#include "deep/flush_denormals.hpp"
 #include "deep/reinforce.hpp"
 #include "deep/short_corridor.hpp"
 #include "mdp/rng.hpp"

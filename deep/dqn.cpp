@@ -7,13 +7,6 @@
 
 #include <fmt/format.h>
 
-#if defined(__SSE__) || defined(__x86_64__)
-#include <xmmintrin.h>
-#define RL_HAVE_MXCSR 1
-#else
-#define RL_HAVE_MXCSR 0
-#endif
-
 #include "deep/losses.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
@@ -300,18 +293,6 @@ void Dqn::load(const std::string& path) {
 }
 
 // ---- training loop ---------------------------------------------------------------------------
-
-#if RL_HAVE_MXCSR
-FlushDenormals::FlushDenormals() : saved_(_mm_getcsr()) {
-  _mm_setcsr(saved_ | 0x8040u);  // FTZ (bit 15): subnormal results → 0; DAZ (bit 6): inputs → 0
-}
-FlushDenormals::~FlushDenormals() {
-  _mm_setcsr(saved_);
-}
-#else
-FlushDenormals::FlushDenormals() = default;
-FlushDenormals::~FlushDenormals() = default;
-#endif
 
 long long DqnTrainingResult::first_step_reaching(double threshold) const {
   for (const DqnEvaluation& e : evaluations) {

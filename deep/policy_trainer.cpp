@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "deep/dqn.hpp"  // FlushDenormals
+#include "deep/flush_denormals.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
 

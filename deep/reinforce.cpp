@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "deep/control_environments.hpp"
-#include "deep/dqn.hpp"  // FlushDenormals
+#include "deep/flush_denormals.hpp"
 #include "deep/short_corridor.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
