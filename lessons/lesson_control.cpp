@@ -15,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -654,9 +655,9 @@ std::string method_formula(const std::string& method, int n, double lambda) {
       number(lambda));
 }
 
-void print_map(rl::cli::Output& out, const Settings& s) {
-  const rl::mdp::GridworldMap map = rl::mdp::load_gridworld_map(s.map_file);
-  const FiniteMdp mdp = rl::mdp::build_gridworld(map);
+// `map` and `mdp` were loaded and built before anything was printed.
+void print_map(rl::cli::Output& out, const Settings& s, const rl::mdp::GridworldMap& map,
+               const FiniteMdp& mdp) {
   const double alpha = or_default(s.alpha, 0.5);
   const double epsilon = or_default(s.epsilon, 0.1);
   const double gamma = or_default(s.gamma, mdp.gamma());
@@ -781,12 +782,19 @@ int run_lesson_control(int argc, char** argv) {
   app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   rl::cli::Output& out = app.out();
+  // A bad map file is a usage error before anything is printed.
+  std::optional<rl::mdp::GridworldMap> map;
+  std::optional<FiniteMdp> map_mdp;
+  if (!s.map_file.empty()) {
+    map = rl::mdp::load_gridworld_map(s.map_file);
+    map_mdp = rl::mdp::build_gridworld(*map);
+  }
 
   out.heading("TD control (Sutton & Barto, sections 6.4-6.7)",
               "Learning q from experience and acting epsilon-greedily on it: on-policy (SARSA, "
               "Expected SARSA)\nand off-policy (Q-learning, Double Q-learning)");
-  if (!s.map_file.empty()) {
-    print_map(out, s);
+  if (map) {
+    print_map(out, s, *map, *map_mdp);
     return 0;
   }
   print_windy(out, s);

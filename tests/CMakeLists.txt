@@ -34,6 +34,11 @@ if(RL_BUILD_LESSONS)
     add_test(NAME smoke.${lesson} COMMAND ${lesson} --quick --color never)
     add_test(NAME smoke.${lesson}.ascii COMMAND ${lesson} --quick --ascii --color never --seed 7)
     set_tests_properties(smoke.${lesson} smoke.${lesson}.ascii PROPERTIES TIMEOUT 120)
+    # Bad flags and input files: exit status 2, one line on stderr, nothing printed before it.
+    add_test(NAME cli.input_error_before_output.${lesson} COMMAND ${CMAKE_COMMAND}
+      -DLESSON=$<TARGET_FILE:${lesson}> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/input_errors/${lesson}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_input_error_before_output.cmake)
+    set_tests_properties(cli.input_error_before_output.${lesson} PROPERTIES TIMEOUT 600)
   endforeach()
   add_test(NAME cli.bad_flag_exits_2 COMMAND ${CMAKE_COMMAND} -DLESSON=$<TARGET_FILE:tour>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_usage_error.cmake)

@@ -279,7 +279,7 @@ std::optional<int> LessonApp::parse(int argc, char** argv, std::ostream& out, st
   try {
     output_ = std::make_unique<Output>(options_, std::cout, std::cin);
   } catch (const std::exception& e) {
-    err << name_ << ": --csv: " << e.what() << '\n';
+    err << name_ << ": " << e.what() << '\n';  // the message names --csv
     return 2;
   }
   return std::nullopt;

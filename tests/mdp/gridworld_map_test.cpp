@@ -1,6 +1,8 @@
 #include "mdp/gridworld_map.hpp"
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -161,10 +163,37 @@ TEST(GridworldMapErrors, MissingFileIsAClearError) {
     load_gridworld_map("/nonexistent/dir/map.txt");
     ADD_FAILURE() << "no error";
   } catch (const ParseError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/dir/map.txt"));
-    EXPECT_THAT(e.what(), HasSubstr("cannot open the map file"));
+    // A file that cannot be opened has no line or column: "FILE: what (reason)", no ":0:0".
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/dir/map.txt: cannot open the map file (No such file or directory)");
+    EXPECT_EQ(e.file(), "/nonexistent/dir/map.txt");
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.column(), 0);
   }
-  EXPECT_THROW(load_gridworld_map(RL_SOURCE_DIR "/maps"), ParseError);
+  try {
+    load_gridworld_map(RL_SOURCE_DIR "/maps");
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()), RL_SOURCE_DIR "/maps: this is a directory, not a map file");
+  }
+}
+
+TEST(GridworldMapErrors, ParseErrorsInAFileKeepFileLineColumn) {
+  const std::string path = testing::TempDir() + "gridworld_map_test_bad.txt";
+  {
+    std::ofstream file(path);
+    file << "name bad\ngrid\nS.G\n.xG\n";  // line 4, column 2: an unknown cell 'x'
+  }
+  try {
+    load_gridworld_map(path);
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":4:2: unknown cell character 'x'", 0), 0U)
+        << e.what();
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.column(), 2);
+  }
+  std::remove(path.c_str());
 }
 
 // ---------------------------------------------------------------------------------------------
