@@ -3,8 +3,10 @@
 // Sections: the catalogue with its sizes; the layouts of the grid problems; the transition table
 // p(s', r | s, a) of one state; sampled trajectories under the random policy with their returns
 // G_t. `--problem NAME` or `--map FILE` puts every section on one problem.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <limits>
 #include <optional>
 #include <string>
@@ -15,6 +17,7 @@
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
+#include "lessons/lesson_mdp.hpp"
 #include "lessons/text/grid.hpp"
 #include "lessons/text/table.hpp"
 #include "mdp/catalogue.hpp"
@@ -23,6 +26,60 @@
 #include "mdp/policy.hpp"
 #include "mdp/rng.hpp"
 #include "mdp/trajectory.hpp"
+
+namespace rl::lessons {
+
+std::vector<bool> reachable_states(const rl::mdp::FiniteMdp& mdp) {
+  std::vector<bool> reached(static_cast<std::size_t>(mdp.num_states()), false);
+  std::deque<State> frontier;
+  const Eigen::VectorXd& start = mdp.start_distribution();
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    if (start[s] > 0.0) {
+      reached[static_cast<std::size_t>(s)] = true;
+      frontier.push_back(s);
+    }
+  }
+  while (!frontier.empty()) {
+    const State s = frontier.front();
+    frontier.pop_front();
+    if (mdp.is_terminal(s)) continue;
+    for (const Action a : mdp.legal_actions(s)) {
+      for (const rl::mdp::Outcome& o : mdp.outcomes(s, a)) {
+        if (o.prob > 0.0 && !reached[static_cast<std::size_t>(o.next)]) {
+          reached[static_cast<std::size_t>(o.next)] = true;
+          frontier.push_back(o.next);
+        }
+      }
+    }
+  }
+  return reached;
+}
+
+int count_reachable_states(const rl::mdp::FiniteMdp& mdp) {
+  const std::vector<bool> reached = reachable_states(mdp);
+  return static_cast<int>(std::count(reached.begin(), reached.end(), true));
+}
+
+std::vector<CatalogueRow> catalogue_rows(bool build_large) {
+  std::vector<CatalogueRow> rows;
+  for (const rl::mdp::ProblemEntry& entry : rl::mdp::catalogue()) {
+    CatalogueRow row{.name = entry.name, .description = entry.description};
+    if (!entry.large || build_large) {
+      const rl::mdp::FiniteMdp mdp = entry.build();
+      row.built = true;
+      row.states = mdp.num_states();
+      row.reachable = count_reachable_states(mdp);
+      row.actions = mdp.num_actions();
+      row.pairs = mdp.num_pairs();
+      row.outcomes = mdp.num_outcomes();
+      row.gamma = mdp.gamma();
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace rl::lessons
 
 namespace {
 
@@ -39,26 +96,35 @@ struct Settings {
   int max_steps = 100;
 };
 
-void print_catalogue(rl::cli::Output& out) {
+void print_catalogue(rl::cli::Output& out, const std::vector<rl::lessons::CatalogueRow>& rows) {
   rl::text::Table table;
   table.title = "The catalogue of finite MDPs (--problem NAME)";
   table.row_label_header = "name";
-  table.columns = {"states", "actions", "pairs", "outcomes", "gamma", "what"};
+  // 100 columns: the (s,a) pairs are left to the one-problem summary (--problem NAME).
+  table.columns = {"states", "reached", "actions", "outcomes", "gamma", "what"};
   table.precision = {0, 0, 0, 0, 2};
-  for (const rl::mdp::ProblemEntry& entry : rl::mdp::catalogue()) {
-    if (entry.large && out.quick()) {
+  for (const rl::lessons::CatalogueRow& row : rows) {
+    if (!row.built) {
       const std::string skipped = "-";
-      table.add_row(entry.name, {skipped, skipped, skipped, skipped, skipped, entry.description});
+      table.add_row(row.name,
+                    {skipped, skipped, skipped, skipped, skipped, row.description});
       continue;
     }
-    const FiniteMdp mdp = entry.build();
-    table.add_row(entry.name,
-                  {static_cast<double>(mdp.num_states()), static_cast<double>(mdp.num_actions()),
-                   static_cast<double>(mdp.num_pairs()), static_cast<double>(mdp.num_outcomes()),
-                   mdp.gamma(), entry.description});
+    table.add_row(row.name,
+                  {static_cast<double>(row.states), static_cast<double>(row.reachable),
+                   static_cast<double>(row.actions), static_cast<double>(row.outcomes), row.gamma,
+                   row.description});
   }
   out.table(table);
-  if (out.quick()) out.line("  - : large models are not built with --quick\n");
+  out.line(
+      "  reached: the states reachable from the start distribution, breadth first over every");
+  out.line(
+      "  transition with p > 0 (terminal states are reached but not left). The rest are numbered");
+  out.line(
+      "  by the model but never visited: the cliff cells, the windy cells the wind never lets the");
+  out.line(
+      "  agent stop in, Taxi's passenger-at-destination states but the 4 a drop-off ends in, ...");
+  if (out.quick()) out.line("  - : large models are not built with --quick");
 }
 
 // The map of a grid MDP: labels (S, G, A, A', ...), walls and terminals, no values.
@@ -220,9 +286,10 @@ int run_lesson_mdp(int argc, char** argv) {
   if (chosen) {
     const FiniteMdp& mdp = *chosen;
     for (const std::string& warning : warnings) out.line("warning: " + warning);
-    out.line(fmt::format("{}: {} states, {} actions, {} (s,a) pairs, {} outcomes, gamma = {}",
-                         mdp.name(), mdp.num_states(), mdp.num_actions(), mdp.num_pairs(),
-                         mdp.num_outcomes(), mdp.gamma()));
+    out.line(fmt::format("{}: {} states ({} reachable from the start), {} actions, gamma = {}",
+                         mdp.name(), mdp.num_states(), rl::lessons::count_reachable_states(mdp),
+                         mdp.num_actions(), mdp.gamma()));
+    out.line(fmt::format("  {} (s,a) pairs, {} outcomes", mdp.num_pairs(), mdp.num_outcomes()));
     if (mdp.grid()) print_layouts(out, {&mdp});
     out.heading("Transitions");
     print_transitions(out, mdp, shown_state);
@@ -230,7 +297,7 @@ int run_lesson_mdp(int argc, char** argv) {
     return 0;
   }
 
-  print_catalogue(out);
+  print_catalogue(out, rl::lessons::catalogue_rows(!out.quick()));
   const FiniteMdp cliff = rl::mdp::build_problem("cliff");
   const FiniteMdp windy = rl::mdp::build_problem("windy");
   const FiniteMdp lake = rl::mdp::build_problem("frozenlake-4x4");

@@ -2,19 +2,22 @@
 //
 // Sections: tic-tac-toe solved from the empty board (the value of every first move, and the nodes
 // minimax, negamax and alpha-beta with and without a transposition table and move ordering visit);
-// the principal variation as boards; the lectures' game-tree complexity ladder; depth-limited
+// the principal variation as boards; the lectures' game-tree complexity ladder; the size of the
+// tic-tac-toe and Connect Four trees ply by ply (nodes, positions, outcomes); depth-limited
 // minimax with Monte Carlo rollout leaves (--depth); small Connect Four boards solved exactly.
 // --play: play against a bot in the terminal.
 #include <cmath>
 #include <iostream>
 #include <map>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <fmt/core.h>
 
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/registry.hpp"
+#include "lessons/lesson_minimax.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/table.hpp"
 #include "mdp/rng.hpp"
@@ -27,6 +30,68 @@
 #include "planning/play.hpp"
 #include "planning/render.hpp"
 #include "planning/tic_tac_toe.hpp"
+
+namespace {
+
+// Counts the tree of `game` from its initial state to `max_ply` plies: paths and outcomes by
+// perft, distinct positions by a breadth-first walk. A position of ply d has d marks or stones, so
+// positions of different plies always differ and each layer is deduplicated on its own.
+template <class G>
+rl::lessons::GameTreeSize count_game_tree(const G& game, const std::string& name, int max_ply) {
+  using State = typename G::State;
+  const rl::planning::Stopwatch watch;
+  const rl::planning::PerftCounts perft = rl::planning::perft(game, game.initial_state(), max_ply);
+  rl::lessons::GameTreeSize size;
+  size.game = name;
+  size.max_ply = max_ply;
+  auto hasher = [&game](const State& s) { return static_cast<std::size_t>(game.hash(s)); };
+  std::vector<State> layer = {game.initial_state()};
+  std::vector<rl::Action> moves;
+  for (int d = 0; d <= max_ply; ++d) {
+    const auto i = static_cast<std::size_t>(d);
+    const rl::lessons::PlyCount row{
+        .ply = d,
+        .nodes = perft.nodes[i],
+        .positions = static_cast<long long>(layer.size()),
+        .games = perft.games[i],
+        .first_wins = perft.first_wins[i],
+        .second_wins = perft.second_wins[i],
+        .draws = perft.games[i] - perft.first_wins[i] - perft.second_wins[i]};
+    size.plies.push_back(row);
+    size.total_nodes += row.nodes;
+    size.total_positions += row.positions;
+    size.total_games += row.games;
+    size.first_wins += row.first_wins;
+    size.second_wins += row.second_wins;
+    size.draws += row.draws;
+    if (d == max_ply) break;
+    std::unordered_set<State, decltype(hasher)> next(layer.size() * 8 + 16, hasher);
+    for (const State& s : layer) {
+      game.legal_actions(s, moves);  // none when s is terminal
+      for (const rl::Action a : moves) next.insert(game.apply(s, a));
+    }
+    layer.assign(next.begin(), next.end());
+  }
+  size.complete = size.plies.back().nodes == size.plies.back().games;
+  size.seconds = watch.seconds();
+  return size;
+}
+
+}  // namespace
+
+namespace rl::lessons {
+
+GameTreeSize tic_tac_toe_tree_size() {
+  const rl::planning::TicTacToe game;
+  return count_game_tree(game, "tic-tac-toe", game.max_game_length());
+}
+
+GameTreeSize connect_four_tree_size(int max_ply) {
+  const rl::planning::ConnectFour game;
+  return count_game_tree(game, "Connect Four 7x6", max_ply);
+}
+
+}  // namespace rl::lessons
 
 namespace {
 
@@ -52,6 +117,17 @@ BoardStyle board_style(const rl::cli::Output& out, Action highlight = -1) {
           .color = out.style().color,
           .show_moves = false,
           .highlight = highlight};
+}
+
+// 549946 -> "549,946" (n >= 0).
+std::string with_commas(long long n) {
+  const std::string digits = std::to_string(n);
+  std::string out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
 }
 
 std::string signed_value(double v) {
@@ -168,13 +244,10 @@ void solve_tic_tac_toe(rl::cli::Output& out) {
   }
 }
 
-void complexity_ladder(rl::cli::Output& out) {
-  const rl::planning::TicTacToe game;
+void complexity_ladder(rl::cli::Output& out, const rl::lessons::GameTreeSize& tic_tac_toe) {
   out.heading("How big are game trees?", "The lectures' ladder: state space and game tree, log10");
-  const std::vector<long long> layers = rl::planning::reachable_states(game, game.initial_state());
-  long long positions = 0;
-  for (long long n : layers) positions += n;
-  const rl::planning::PerftCounts perft = rl::planning::perft(game, game.initial_state());
+  const long long positions = tic_tac_toe.total_positions;
+  const long long games = tic_tac_toe.total_games;
   rl::text::Table table;
   table.title = "Game-tree complexity";
   table.row_label_header = "game";
@@ -182,8 +255,8 @@ void complexity_ladder(rl::cli::Output& out) {
   table.precision = {1, 1};
   table.add_row("tic-tac-toe",
                 {std::log10(static_cast<double>(positions)),
-                 std::log10(static_cast<double>(perft.total_games())),
-                 fmt::format("{} positions, {} games, counted", positions, perft.total_games())});
+                 std::log10(static_cast<double>(games)),
+                 fmt::format("{} positions, {} games, counted", positions, games)});
   table.add_row("Connect Four 7x6", {12.6, 21.0, "Tromp (4.5e12 positions); Allis 1994"});
   table.add_row("chess", {43.0, 123.0, "the lecture"});
   table.add_row("Go 19x19", {172.0, 360.0, "the lecture: 3^361, 250^150"});
@@ -194,12 +267,60 @@ void complexity_ladder(rl::cli::Output& out) {
   out.print(rl::text::render_bar_chart(
       {"tic-tac-toe", "seconds in a century", "age of universe (s)", "Connect Four 7x6",
        "atoms in the universe", "chess", "Go 19x19"},
-      {std::log10(static_cast<double>(perft.total_games())), 9, 17, 21, 80, 123, 360}, bars,
+      {std::log10(static_cast<double>(games)), 9, 17, 21, 80, 123, 360}, bars,
       out.style()));
   out.line();
   out.line(
       "  A tree walk handles tic-tac-toe in milliseconds; chess and Go need search that looks");
   out.line("  at a tiny part of the tree: depth limits with evaluations, or Monte Carlo sampling.");
+}
+
+// One game's tree, ply by ply: nodes, distinct positions and the games that end there.
+void print_tree_table(rl::cli::Output& out, const rl::lessons::GameTreeSize& size,
+                      const std::string& first, const std::string& second) {
+  rl::text::Table table;
+  table.title = fmt::format("{}: the game tree by ply", size.game);
+  table.row_label_header = "ply";
+  table.columns = {"nodes (paths)", "positions", "games ending", first + " wins", second + " wins",
+                   "draws"};
+  table.precision = {0, 0, 0, 0, 0, 0};
+  for (const rl::lessons::PlyCount& p : size.plies) {
+    table.add_row(std::to_string(p.ply),
+                  {static_cast<double>(p.nodes), static_cast<double>(p.positions),
+                   static_cast<double>(p.games), static_cast<double>(p.first_wins),
+                   static_cast<double>(p.second_wins), static_cast<double>(p.draws)});
+  }
+  table.add_row(size.complete ? "total" : fmt::format("0-{}", size.max_ply),
+                {static_cast<double>(size.total_nodes), static_cast<double>(size.total_positions),
+                 static_cast<double>(size.total_games), static_cast<double>(size.first_wins),
+                 static_cast<double>(size.second_wins), static_cast<double>(size.draws)});
+  out.table(table);
+  out.line(fmt::format("  counted by brute force in {:.1f} ms", 1e3 * size.seconds));
+  out.line();
+}
+
+void print_game_tree_sizes(rl::cli::Output& out, const rl::lessons::GameTreeSize& ttt,
+                           const rl::lessons::GameTreeSize& c4) {
+  out.heading("The game trees, ply by ply",
+              "Every path from the empty board (perft) and every distinct position (breadth "
+              "first), by brute force.\nA path stops where its game ends, so later plies count "
+              "only the games still going; ply 0 is the empty board.");
+  print_tree_table(out, ttt, "X", "O");
+  out.line(fmt::format("  {} nodes with the empty board ({} below it) and {} distinct positions;",
+                       with_commas(ttt.total_nodes), with_commas(ttt.total_nodes - 1),
+                       with_commas(ttt.total_positions)));
+  out.line(fmt::format("  {} complete games: X wins {}, O wins {}, {} draws. No game ends before",
+                       with_commas(ttt.total_games), with_commas(ttt.first_wins),
+                       with_commas(ttt.second_wins), with_commas(ttt.draws)));
+  out.line("  ply 5, X's third mark.");
+  out.line();
+  print_tree_table(out, c4, "red", "yellow");
+  out.line(fmt::format("  The first {} plies only (the whole tree has about 10^21 nodes). Until a "
+                       "column fills,",
+                       c4.max_ply));
+  out.line("  every ply has 7 moves, so the paths grow as 7^d; the positions grow more slowly,");
+  out.line("  because different move orders stack the same board. No game ends before ply 7,");
+  out.line("  when red has four stones.");
 }
 
 void depth_limited(rl::cli::Output& out, const Settings& settings) {
@@ -342,11 +463,16 @@ int run_minimax(int argc, char** argv) {
   rl::cli::Output& out = app.out();
   if (settings.play) return run_play(settings, out);
   if (out.quick()) settings.depth = std::min(settings.depth, 2);
+  const rl::lessons::GameTreeSize tic_tac_toe_tree = rl::lessons::tic_tac_toe_tree_size();
+  const rl::lessons::GameTreeSize connect_four_tree =
+      rl::lessons::connect_four_tree_size(7);
 
   solve_tic_tac_toe(out);
   out.pause("tic-tac-toe solved");
-  complexity_ladder(out);
+  complexity_ladder(out, tic_tac_toe_tree);
   out.pause("complexity");
+  print_game_tree_sizes(out, tic_tac_toe_tree, connect_four_tree);
+  out.pause("game-tree sizes");
   depth_limited(out, settings);
   out.pause("depth-limited search");
   connect_four(out);
