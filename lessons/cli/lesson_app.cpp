@@ -122,6 +122,53 @@ void Output::csv(const std::string& title, const std::string& content) {
   if (csv_) csv_->write(title, content);
 }
 
+void Output::chart(const std::vector<text::Series>& series, const text::LineChartOptions& options,
+                   const std::vector<text::Series>& raw) {
+  out_ << text::render_line_chart(series, options, style_) << "\n\n";
+  if (csv_) csv_->write(options.title, text::to_csv(text::with_unsmoothed(series, raw)));
+}
+
+void Output::grid_csv(const std::string& title, const text::GridCsv& cells) {
+  if (csv_) csv_->write(title, text::to_csv(cells));
+}
+
+std::string Output::value_grid_block(const text::GridShape& shape,
+                                     const std::vector<double>& values,
+                                     const text::ValueGridOptions& options,
+                                     const text::GridCsv& cells) {
+  std::string picture = text::render_value_grid(shape, values, options, style_);
+  if (csv_) grid_csv(options.title, cells.rows > 0 ? cells : text::grid_csv(shape, values, {}));
+  return picture;
+}
+
+void Output::value_grid(const text::GridShape& shape, const std::vector<double>& values,
+                        const text::ValueGridOptions& options, const text::GridCsv& cells) {
+  out_ << value_grid_block(shape, values, options, cells);
+}
+
+std::string Output::policy_grid_block(const text::GridShape& shape,
+                                      const std::vector<std::uint16_t>& arrows,
+                                      const std::string& title, const text::GridCsv& cells) {
+  std::string picture = text::render_policy_grid(shape, arrows, title, style_);
+  if (csv_) grid_csv(title, cells.rows > 0 ? cells : text::grid_csv(shape, {}, arrows));
+  return picture;
+}
+
+void Output::policy_grid(const text::GridShape& shape, const std::vector<std::uint16_t>& arrows,
+                         const std::string& title, const text::GridCsv& cells) {
+  out_ << policy_grid_block(shape, arrows, title, cells);
+}
+
+std::string Output::value_policy_grid_block(const text::GridShape& shape,
+                                            const std::vector<double>& values,
+                                            const std::vector<std::uint16_t>& arrows,
+                                            const text::ValueGridOptions& options,
+                                            const text::GridCsv& cells) {
+  std::string picture = text::render_value_policy_grid(shape, values, arrows, options, style_);
+  if (csv_) grid_csv(options.title, cells.rows > 0 ? cells : text::grid_csv(shape, values, arrows));
+  return picture;
+}
+
 void Output::pause(const std::string& what) {
   if (!pausing_) return;
   out_ << "-- " << what << ": press Enter to continue --" << std::flush;

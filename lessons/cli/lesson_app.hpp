@@ -25,6 +25,7 @@
 
 #include "lessons/text/chart.hpp"
 #include "lessons/text/csv.hpp"
+#include "lessons/text/grid.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
 
@@ -75,8 +76,37 @@ class Output {
   // Renders and prints; with --csv DIR also writes the data as <title>.csv.
   void table(const text::Table& table);
   void chart(const std::vector<text::Series>& series, const text::LineChartOptions& options);
+  // A chart drawn smoothed: the CSV holds both, columns "<name>" (raw[i], unsmoothed) and
+  // "<name> (smoothed)" (series[i]) for each i < raw.size() (text::with_unsmoothed).
+  void chart(const std::vector<text::Series>& series, const text::LineChartOptions& options,
+             const std::vector<text::Series>& raw);
   // Writes a CSV file under --csv DIR (no-op without --csv).
   void csv(const std::string& title, const std::string& content);
+
+  // Value and policy grids. Each renders as text::render_value_grid / render_policy_grid /
+  // render_value_policy_grid and, with --csv DIR, writes `cells` (text::to_csv(GridCsv): one row
+  // per cell that holds a state, full precision) as <title>.csv. `cells` come from
+  // lessons/cli/grid_csv.hpp for an MDP; left empty (rows = 0) they are made from the picture
+  // (text::grid_csv: a cell's state is its index). The *_block forms return the picture instead
+  // of printing it, for side-by-side views (one CSV per grid all the same).
+  void value_grid(const text::GridShape& shape, const std::vector<double>& values,
+                  const text::ValueGridOptions& options, const text::GridCsv& cells = {});
+  std::string value_grid_block(const text::GridShape& shape, const std::vector<double>& values,
+                               const text::ValueGridOptions& options,
+                               const text::GridCsv& cells = {});
+  void policy_grid(const text::GridShape& shape, const std::vector<std::uint16_t>& arrows,
+                   const std::string& title, const text::GridCsv& cells = {});
+  std::string policy_grid_block(const text::GridShape& shape,
+                                const std::vector<std::uint16_t>& arrows, const std::string& title,
+                                const text::GridCsv& cells = {});
+  std::string value_policy_grid_block(const text::GridShape& shape,
+                                      const std::vector<double>& values,
+                                      const std::vector<std::uint16_t>& arrows,
+                                      const text::ValueGridOptions& options,
+                                      const text::GridCsv& cells = {});
+  // Only the CSV of a grid (for a picture drawn some other way): <title>.csv with --csv DIR.
+  void grid_csv(const std::string& title, const text::GridCsv& cells);
+  bool writes_csv() const { return csv_ != nullptr; }
   // With --step: prints "-- <what>: press Enter to continue --" and waits for a line on stdin.
   // At EOF it stops pausing for the rest of the run. Without --step: nothing.
   void pause(const std::string& what);

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -47,6 +48,118 @@ TEST(TableCsv, RowLabelsComeFirstAndFieldsAreQuoted) {
             "arm,note,q\n"
             "\"a, b\",\"say \"\"hi\"\"\",1e-20\n"
             "c,\"two\nlines\",inf\n");
+}
+
+TEST(Slugify, ColourSequencesAreNotPartOfTheName) {
+  EXPECT_EQ(slugify("\x1b[1mv*\x1b[0m after 3 sweeps"), "v-after-3-sweeps");
+  EXPECT_EQ(slugify("\x1b[38;5;208mQ\x1b[0m"), "q");
+}
+
+// 1/3 and 2/3 written with every digit read back as the same doubles.
+TEST(GridCsv, ValueGridHasOneRowPerStateAtFullPrecision) {
+  // 2 × 3 with a wall at (0,1): states 0 | wall | 1 / 2 3 4, as a map's row-by-row numbering.
+  const GridCsv grid{.rows = 2,
+                     .cols = 3,
+                     .states = {0, -1, 1, 2, 3, 4},
+                     .values = {1.0 / 3.0, std::nan(""), -0.25, 2.0 / 3.0, 1e-300, -0.0},
+                     .actions = {},
+                     .probabilities = {},
+                     .arrows = {}};
+  const std::string csv = to_csv(grid);
+  EXPECT_EQ(csv,
+            "row,col,state,value\n"
+            "0,0,0,0.3333333333333333\n"
+            "0,2,1,-0.25\n"
+            "1,0,2,0.6666666666666666\n"
+            "1,1,3,1e-300\n"
+            "1,2,4,0\n");
+  // The text reads back as the very same double.
+  const std::size_t at = csv.find("0,0,0,") + 6;
+  EXPECT_EQ(std::strtod(csv.c_str() + at, nullptr), 1.0 / 3.0);
+}
+
+TEST(GridCsv, PolicyGridHasProbabilitiesPerActionAndTheArrows) {
+  const GridCsv grid{.rows = 1,
+                     .cols = 3,
+                     .states = {5, -1, 7},
+                     .values = {},
+                     .actions = {"up", "down", "left, or not"},
+                     .probabilities = {{1.0 / 3.0, 2.0 / 3.0, 0.0}, {}, {}},
+                     .arrows = {"up|down", "", ""}};
+  EXPECT_EQ(to_csv(grid),
+            "row,col,state,up,down,\"left, or not\",arrows\n"
+            "0,0,5,0.3333333333333333,0.6666666666666666,0,up|down\n"
+            "0,2,7,,,,\n");
+}
+
+TEST(GridCsv, ValueAndPolicyTogether) {
+  const GridCsv grid{.rows = 1,
+                     .cols = 1,
+                     .states = {0},
+                     .values = {0.1},
+                     .actions = {"stick", "hit"},
+                     .probabilities = {{0.0, 1.0}},
+                     .arrows = {"hit"}};
+  EXPECT_EQ(to_csv(grid), "row,col,state,value,stick,hit,arrows\n0,0,0,0.1,0,1,hit\n");
+}
+
+TEST(GridCsv, SizesThatDoNotMatchTheGridAreErrors) {
+  GridCsv grid{.rows = 2, .cols = 2, .states = {0, 1, 2}, .values = {}, .actions = {},
+               .probabilities = {}, .arrows = {}};
+  EXPECT_THROW(to_csv(grid), std::invalid_argument);  // 3 states for 4 cells
+  grid.states = {0, 1, 2, 3};
+  grid.values = {1.0};
+  EXPECT_THROW(to_csv(grid), std::invalid_argument);
+  grid.values = {};
+  grid.actions = {"a", "b"};
+  grid.probabilities = {{1.0}, {}, {}, {}};
+  EXPECT_THROW(to_csv(grid), std::invalid_argument);  // 1 probability for 2 actions
+}
+
+TEST(GridCsv, DirectionNamesInBitOrder) {
+  EXPECT_EQ(direction_names(kRight | kUp), "up|right");
+  EXPECT_EQ(direction_names(kUp | kDown | kLeft | kRight), "up|down|left|right");
+  EXPECT_EQ(direction_names(kDownRight | kStay), "down_right|stay");
+  EXPECT_EQ(direction_names(0), "");
+}
+
+TEST(GridCsv, FromAPictureTheStateIsTheCellIndexAndWallsAreSkipped) {
+  const GridShape shape{.rows = 2,
+                        .cols = 2,
+                        .kinds = {CellKind::Start, CellKind::Wall, CellKind::Free,
+                                  CellKind::Terminal},
+                        .labels = {}};
+  EXPECT_EQ(to_csv(grid_csv(shape, {1.5, 0.0, 2.5, 3.5}, {kLeft, 0, kUp | kLeft, 0})),
+            "row,col,state,value,arrows\n"
+            "0,0,0,1.5,left\n"
+            "1,0,2,2.5,up|left\n"
+            "1,1,3,3.5,\n");
+}
+
+TEST(SeriesCsv, UnsmoothedBesideSmoothed) {
+  const std::vector<Series> smoothed = {{.name = "SARSA", .y = {1.5, 2.5}, .x = {}},
+                                        {.name = "optimum", .y = {3, 3}, .x = {}}};
+  const std::vector<Series> raw = {{.name = "", .y = {1, 4}, .x = {}}};
+  EXPECT_EQ(to_csv(with_unsmoothed(smoothed, raw)),
+            "x,SARSA,SARSA (smoothed),optimum\n"
+            "1,1,1.5,3\n"
+            "2,4,2.5,3\n");
+}
+
+TEST(TableCsv, StackedTablesGetAKeyColumn) {
+  Table a;
+  a.row_label_header = "learner";
+  a.columns = {"steps"};
+  a.add_row("PPO", {100.0});
+  a.add_row("A2C", {std::string("never")});
+  Table b = a;
+  b.rows = {{250.0}, {300.0}};
+  EXPECT_EQ(to_csv(stack_tables("each seed", "seed", {"1", "2"}, {a, b})),
+            "learner,seed,steps\n"
+            "PPO,1,100\n"
+            "A2C,1,never\n"
+            "PPO,2,250\n"
+            "A2C,2,300\n");
 }
 
 TEST(SeriesCsv, SharedXIsWide) {
