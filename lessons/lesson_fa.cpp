@@ -1,6 +1,8 @@
 // lesson-fa: from tables to function approximation (Sutton & Barto chapter 10).
 //
-// Sections: episodic semi-gradient SARSA with tile coding on Mountain Car (Example 10.1): the
+// Sections: one step of each control environment (CartPole, Mountain Car, Acrobot, Pendulum)
+// from a fixed state, with its equations; episodic semi-gradient SARSA with tile coding on Mountain
+// Car (Example 10.1; by default the book's tiling, 8 position tiles over [-1.2, 0.5]): the
 // cost-to-go surface -max_a q(s,a,w) after 1, 12, 104, 1000 and 9000 episodes of one run
 // (Figure 10.1); steps per episode for alpha = 0.1/8, 0.2/8, 0.5/8, averaged over runs
 // (Figure 10.2); and one greedy episode of the learned policy, drawn on the hill.
@@ -17,11 +19,15 @@
 
 #include <fmt/core.h>
 
+#include "deep/acrobot.hpp"
+#include "deep/cartpole.hpp"
 #include "deep/mountain_car.hpp"
+#include "deep/pendulum.hpp"
 #include "deep/semi_gradient_sarsa.hpp"
 #include "deep/tile_coding.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/registry.hpp"
+#include "lessons/lesson_fa.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/grid.hpp"
 #include "lessons/text/style.hpp"
@@ -29,6 +35,173 @@
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
 #include "tabular/thread_team.hpp"
+
+namespace rl::lessons {
+
+namespace {
+std::string g6(double x) {
+  return fmt::format("{:.6g}", x + 0.0);  // + 0.0: no "-0"
+}
+}  // namespace
+
+std::vector<ControlStepExample> control_step_examples() {
+  std::vector<ControlStepExample> examples;
+  Rng rng = rl::make_rng(0);  // none of these steps draws a random number
+  {
+    rl::deep::CartPole env;
+    const rl::deep::CartPoleOptions& o = env.options();
+    const rl::deep::CartPole::State s = {0.0, 0.0, 0.1, 0.0};
+    const int a = 1;
+    env.set_state(s);
+    const rl::deep::ControlStep step = env.step(a, rng);
+    const double total = o.masscart + o.masspole;
+    const double temp =
+        (o.force_mag + o.masspole * o.length * s[3] * s[3] * std::sin(s[2])) / total;
+    const double theta_acc =
+        (o.gravity * std::sin(s[2]) - std::cos(s[2]) * temp) /
+        (o.length * (4.0 / 3.0 - o.masspole * std::cos(s[2]) * std::cos(s[2]) / total));
+    const double x_acc = temp - o.masspole * o.length * theta_acc * std::cos(s[2]) / total;
+    const rl::deep::CartPole::State& n = env.state();
+    examples.push_back(
+        {.environment = env.name(),
+         .variables = {"x", "x_dot", "theta", "theta_dot"},
+         .state = {s.begin(), s.end()},
+         .action = fmt::format("a = {} ({}, force F = +{})", a, env.action_name(a), o.force_mag),
+         .intermediates = {{"temp", temp}, {"theta''", theta_acc}, {"x''", x_acc}},
+         .next = {n.begin(), n.end()},
+         .reward = step.reward,
+         .terminated = step.terminated,
+         .equations = {
+             fmt::format("temp = (F + m l theta_dot^2 sin theta) / (M + m) = ({} + 0) / {} = {}",
+                         o.force_mag, total, g6(temp)),
+             fmt::format("theta'' = (g sin theta - cos theta temp) / (l (4/3 - m cos^2 theta / "
+                         "(M + m)))"),
+             fmt::format("        = ({} sin {} - cos {} * {}) / ({} (4/3 - {} cos^2 {} / {})) = {}",
+                         o.gravity, g6(s[2]), g6(s[2]), g6(temp), o.length, o.masspole,
+                         g6(s[2]), total, g6(theta_acc)),
+             fmt::format("x'' = temp - m l theta'' cos theta / (M + m) = {}", g6(x_acc)),
+             fmt::format("x <- x + tau x_dot = {};  x_dot <- x_dot + tau x'' = {} + {} * {} = {}",
+                         g6(n[0]), g6(s[1]), o.tau, g6(x_acc), g6(n[1])),
+             fmt::format("theta <- theta + tau theta_dot = {};  theta_dot <- theta_dot + tau "
+                         "theta'' = {}",
+                         g6(n[2]), g6(n[3])),
+             "reward +1 on every step; ends when |x| > 2.4 or |theta| > 12 degrees"}});
+  }
+  {
+    rl::deep::MountainCar env;
+    const rl::deep::MountainCar::State s = {-0.5, 0.0};
+    const int a = 2;
+    env.set_state(s);
+    const rl::deep::ControlStep step = env.step(a, rng);
+    const rl::deep::MountainCar::State& n = env.state();
+    examples.push_back(
+        {.environment = env.name(),
+         .variables = {"x", "v"},
+         .state = {s.begin(), s.end()},
+         .action = fmt::format("a = {} ({})", a, env.action_name(a)),
+         .intermediates = {{"cos(3x)", std::cos(3.0 * s[0])}},
+         .next = {n.begin(), n.end()},
+         .reward = step.reward,
+         .terminated = step.terminated,
+         .equations = {
+             "v <- clip(v + 0.001 (a - 1) - 0.0025 cos(3x), -0.07, 0.07)",
+             fmt::format("   = {} + 0.001 - 0.0025 cos({}) = {} + 0.001 - 0.0025 * {} = {}",
+                         g6(s[1]), g6(3.0 * s[0]), g6(s[1]), g6(std::cos(3.0 * s[0])), g6(n[1])),
+             fmt::format("x <- clip(x + v, -1.2, 0.6) = {} + {} = {}   (the new v)", g6(s[0]),
+                         g6(n[1]), g6(n[0])),
+             "reward -1 on every step; ends when x >= 0.5"}});
+  }
+  {
+    rl::deep::Acrobot env;
+    const rl::deep::AcrobotOptions& o = env.options();
+    const rl::deep::Acrobot::State s = {0.0, 0.0, 0.0, 0.0};
+    const int a = 2;
+    const double torque = 1.0;
+    env.set_state(s);
+    const rl::deep::ControlStep step = env.step(a, rng);
+    const rl::deep::Acrobot::State rates = rl::deep::Acrobot::derivatives(s, torque, o);
+    const double m2 = o.link_mass_2, l1 = o.link_length_1;
+    const double lc1 = o.link_com_pos_1, lc2 = o.link_com_pos_2, inertia = o.link_moi;
+    const double d1 = o.link_mass_1 * lc1 * lc1 +
+                      m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * std::cos(s[1])) + 2.0 * inertia;
+    const double d2 = m2 * (lc2 * lc2 + l1 * lc2 * std::cos(s[1])) + inertia;
+    const rl::deep::Acrobot::State& n = env.state();
+    examples.push_back(
+        {.environment = env.name(),
+         .variables = {"theta1", "theta2", "theta1_dot", "theta2_dot"},
+         .state = {s.begin(), s.end()},
+         .action = fmt::format("a = {} (torque {})", a, env.action_name(a)),
+         .intermediates = {{"d1", d1}, {"d2", d2}, {"theta1''", rates[2]}, {"theta2''", rates[3]}},
+         .next = {n.begin(), n.end()},
+         .reward = step.reward,
+         .terminated = step.terminated,
+         .equations = {
+             fmt::format("d1 = m1 lc1^2 + m2 (l1^2 + lc2^2 + 2 l1 lc2 cos theta2) + I1 + I2 = {}",
+                         g6(d1)),
+             fmt::format("d2 = m2 (lc2^2 + l1 lc2 cos theta2) + I2 = {}", g6(d2)),
+             "phi1 = phi2 = 0 here: hanging at rest, every gravity term has cos(-pi/2) = 0",
+             "theta2'' = (tau + d2/d1 phi1 - m2 l1 lc2 theta1_dot^2 sin theta2 - phi2)",
+             fmt::format("           / (m2 lc2^2 + I2 - d2^2/d1) = {} / ({} - {}^2/{}) = {}",
+                         g6(torque), g6(m2 * lc2 * lc2 + inertia), g6(d2), g6(d1), g6(rates[3])),
+             fmt::format("theta1'' = -(d2 theta2'' + phi1) / d1 = {}", g6(rates[2])),
+             fmt::format("s' is one Runge-Kutta 4 step of dt = {} s through these equations "
+                         "(Gymnasium's rk4)",
+                         o.dt),
+             "reward -1 on every step, 0 on the last; ends when -cos theta1 - cos(theta1 + "
+             "theta2) > 1"}});
+  }
+  {
+    rl::deep::Pendulum env;
+    const rl::deep::PendulumOptions& o = env.options();
+    const rl::deep::Pendulum::State s = {1.0, 0.0};
+    const double u = 2.0;
+    env.set_state(s);
+    const rl::deep::ControlStep step = env.step_torque(u);
+    const rl::deep::Pendulum::State& n = env.state();
+    const double accel = 3.0 * o.gravity / (2.0 * o.length) * std::sin(s[0]) +
+                         3.0 / (o.mass * o.length * o.length) * u;
+    examples.push_back(
+        {.environment = env.name(),
+         .variables = {"theta", "theta_dot"},
+         .state = {s.begin(), s.end()},
+         .action = fmt::format("torque u = {:+g} (the continuous action)", u),
+         .intermediates = {{"theta''", accel}},
+         .next = {n.begin(), n.end()},
+         .reward = step.reward,
+         .terminated = step.terminated,
+         .equations = {
+             fmt::format("reward = -(theta^2 + 0.1 theta_dot^2 + 0.001 u^2) = -({} + {} + {}) = {}",
+                         g6(s[0] * s[0]), g6(0.1 * s[1] * s[1]), g6(0.001 * u * u),
+                         g6(step.reward)),
+             "theta_dot <- clip(theta_dot + (3g/(2l) sin theta + 3/(m l^2) u) dt, -8, 8)",
+             fmt::format("           = {} + ({} sin {} + {} * {}) * {} = {}", g6(s[1]),
+                         3.0 * o.gravity / (2.0 * o.length), g6(s[0]),
+                         3.0 / (o.mass * o.length * o.length), u, o.dt, g6(n[1])),
+             fmt::format("theta <- theta + theta_dot dt = {} + {} * {} = {}   (the new theta_dot)",
+                         g6(s[0]), g6(n[1]), o.dt, g6(n[0])),
+             "never ends; cut after 200 steps"}});
+  }
+  return examples;
+}
+
+TileRange mountain_car_tile_range(const std::string& name) {
+  const rl::deep::MountainCar env;
+  TileRange range{.name = name,
+                  .position_low = env.observation_low(0),
+                  .position_high = env.observation_high(0),
+                  .velocity_low = env.observation_low(1),
+                  .velocity_high = env.observation_high(1)};
+  if (name == "book") {
+    // Example 10.1: tiles(iht, 8, [8*x/(0.5+1.2), 8*xdot/(0.07+0.07)], A): 8 tiles span 1.7, the
+    // positions from the left wall to the goal.
+    range.position_high = env.options().goal_position;
+  } else if (name != "full") {
+    throw rl::InvalidOption("--tile-range: '" + name + "' is not allowed; allowed: book, full");
+  }
+  return range;
+}
+
+}  // namespace rl::lessons
 
 namespace {
 
@@ -48,6 +221,7 @@ struct Settings {
   int tilings = 8;
   int tiles = 8;
   std::string offsets = "asymmetric";
+  std::string tile_range = "book";  // book: positions [-1.2, 0.5] as Example 10.1; full: [-1.2, 0.6]
   int time_limit = 0;  // 0: none (the book's); 200 is MountainCar-v0
   std::string snapshots = "1,12,104,1000,9000";
   int threads = 2;
@@ -65,9 +239,9 @@ MountainCar make_env(const Settings& s) {
 }
 
 TileCoder make_coder(const Settings& s) {
-  const MountainCar env;
-  return TileCoder({env.observation_low(0), env.observation_low(1)},
-                   {env.observation_high(0), env.observation_high(1)},
+  const rl::lessons::TileRange range = rl::lessons::mountain_car_tile_range(s.tile_range);
+  return TileCoder({range.position_low, range.velocity_low},
+                   {range.position_high, range.velocity_high},
                    {.num_tilings = s.tilings,
                     .tiles_per_dimension = s.tiles,
                     .offsets = s.offsets == "uniform" ? rl::deep::TileOffsets::Uniform
@@ -76,6 +250,16 @@ TileCoder make_coder(const Settings& s) {
 
 SemiGradientSarsa make_agent(const Settings& s, double alpha) {
   return SemiGradientSarsa(make_coder(s), 3, {.alpha = alpha, .epsilon = s.epsilon});
+}
+
+// "position tiles 1.7/8 = 0.2125 wide (the book's scaling, ...)": which tiling is in use.
+std::string tile_range_text(const Settings& s) {
+  const rl::lessons::TileRange r = rl::lessons::mountain_car_tile_range(s.tile_range);
+  const double span = r.position_high - r.position_low;
+  return fmt::format("position tiles {}/{} = {:.4g} wide over [{}, {}], {}", number(span),
+                     s.tiles, span / s.tiles, number(r.position_low), number(r.position_high),
+                     s.tile_range == "book" ? "the book's 8x/(0.5+1.2) (or --tile-range full)"
+                                            : "the full range (or --tile-range book)");
 }
 
 // "1,12,104" -> {1, 12, 104}: increasing positive counts.
@@ -236,12 +420,12 @@ SemiGradientSarsa print_surfaces(rl::cli::Output& out, const Settings& s,
   out.heading(
       "Mountain Car with tile coding - Sutton & Barto, Example 10.1 / Figure 10.1",
       fmt::format("MountainCar-v0 dynamics: x in [-1.2, 0.6], v in [-0.07, 0.07], -1 per step\n"
-                  "{}; {} tilings of {}x{} tiles ({} offsets)\n"
+                  "{}; {} tilings of {}x{} tiles ({} offsets)\n{}\n"
                   "alpha = {}/{} per weight, epsilon = {}, q_0 = 0 (optimistic), one run",
                   s.time_limit > 0 ? fmt::format("episodes cut at {} steps", s.time_limit)
                                    : std::string("no time limit (the book's)"),
-                  s.tilings, s.tiles, s.tiles, s.offsets, number(alpha), s.tilings,
-                  number(s.epsilon)));
+                  s.tilings, s.tiles, s.tiles, s.offsets, tile_range_text(s), number(alpha),
+                  s.tilings, number(s.epsilon)));
   out.formula("w <- w + alpha [ R + gamma q(S',A',w) - q(S,A,w) ] grad q(S,A,w)      (10.1)");
   out.formula("q(s,a,w) = sum of w[i,a] over the active tile i of each tiling, so grad q = x(s,a)");
   out.line();
@@ -328,8 +512,8 @@ void print_alpha_curves(rl::cli::Output& out, const Settings& s, double extra_al
   }
   out.heading("Step sizes - Sutton & Barto, Figure 10.2",
               fmt::format("steps per episode, mean over {} runs of {} episodes (the book: 100 "
-                          "runs); {} tilings, epsilon = {}",
-                          runs, episodes, s.tilings, number(s.epsilon)));
+                          "runs); {} tilings, epsilon = {}\n{}",
+                          runs, episodes, s.tilings, number(s.epsilon), tile_range_text(s)));
   std::vector<std::vector<double>> means;
   for (std::size_t k = 0; k < alphas.size(); ++k) {
     const std::uint64_t stream = rl::derive_seed(out.seed(), kAlphaCurves + k);
@@ -383,15 +567,45 @@ void print_alpha_curves(rl::cli::Output& out, const Settings& s, double extra_al
   out.table(table);
   std::string solved;
   for (std::size_t k = 0; k < alphas.size(); ++k) {
-    if (lasts[k] < 200.0) solved += (solved.empty() ? "" : ", ") + number(alphas[k]) + "/8";
+    if (lasts[k] < 200.0) {
+      solved += fmt::format("{}{}/{}", solved.empty() ? "" : ", ", number(alphas[k]), s.tilings);
+    }
   }
   out.notice(fmt::format(
       "the larger step sizes learn faster here: alpha = 0.5/8 ends near {:.0f} steps per "
       "episode, 0.1/8 near {:.0f}. Each update moves q(S,A) by alpha times the TD error, spread "
-      "over the {} active tiles; much larger steps (try --alpha 1) make the values jump. The "
-      "issue's target, fewer than 200 steps per episode on average within 500 episodes, is met "
-      "over the last {} episodes by: {}.",
+      "over the {} active tiles; much larger steps (try --alpha 1) make the values jump. Fewer "
+      "than 200 steps per episode on average over the last {} episodes: {}.",
       lasts[2], lasts[0], s.tilings, std::min(100, episodes), solved.empty() ? "none" : solved));
+}
+
+// ---------------------------------------------------------------------------------------------
+// One step of each control environment, to check by hand.
+
+void print_control_steps(rl::cli::Output& out,
+                         const std::vector<rl::lessons::ControlStepExample>& examples) {
+  out.heading("The control environments, one step by hand",
+              "A fixed state s and action a, the documented equations with this step's numbers, "
+              "and the\nenvironment's s' and reward. CartPole, Acrobot and Pendulum are the "
+              "environments of lesson-dqn,\nlesson-pg and lesson-actor-critic.");
+  for (const rl::lessons::ControlStepExample& e : examples) {
+    std::string names;
+    std::string values;
+    for (std::size_t i = 0; i < e.variables.size(); ++i) {
+      names += (i ? ", " : "") + e.variables[i];
+      values += (i ? ", " : "") + fmt::format("{:.6g}", e.state[i] + 0.0);
+    }
+    out.line(rl::text::styled_text(e.environment, out.style()) +
+             fmt::format(":  s = ({}) = ({}),  {}", names, values, e.action));
+    for (const std::string& equation : e.equations) out.line("    " + equation);
+    std::string next;
+    for (std::size_t i = 0; i < e.next.size(); ++i) {
+      next += (i ? ", " : "") + fmt::format("{:.6g}", e.next[i] + 0.0);
+    }
+    out.line(fmt::format("  s' = ({}),  reward = {:g},  {}", next, e.reward,
+                         e.terminated ? "terminated" : "not terminated"));
+    out.line();
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -474,6 +688,10 @@ int run_lesson_fa(int argc, char** argv) {
   app.add_count("--tilings", s.tilings, "Number of tilings", 1, TileCoder::kMaxTilings);
   app.add_count("--tiles", s.tiles, "Tiles per dimension of each tiling", 1, 100);
   app.add_choice("--offsets", s.offsets, "Tiling offsets", {"asymmetric", "uniform"});
+  app.add_choice("--tile-range", s.tile_range,
+                 "Position range the tiles span: book (Example 10.1's 8x/(0.5+1.2): [-1.2, 0.5]) "
+                 "or full ([-1.2, 0.6])",
+                 {"book", "full"});
   app.add_count("--time-limit", s.time_limit,
                 "Cut episodes at N steps (0: never, as the book; 200: MountainCar-v0)", 0, 1000000);
   app.add_text("--snapshots", s.snapshots,
@@ -481,15 +699,21 @@ int run_lesson_fa(int argc, char** argv) {
   app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   rl::cli::Output& out = app.out();
+  // Every flag is checked before anything is printed.
   std::vector<int> counts = parse_snapshots(s.snapshots);
   if (out.quick() && s.snapshots == Settings{}.snapshots) counts = {1, 12, 104};
   const double alpha = s.alpha;
+  const int features = make_coder(s).num_features();
+  (void)make_agent(s, alpha);  // the agent's options
+  const std::vector<rl::lessons::ControlStepExample> steps = rl::lessons::control_step_examples();
 
   out.heading("Function approximation (Sutton & Barto, chapter 10)",
               fmt::format("From tables to features: q(s,a) = w^T x(s,a), learned by "
                           "semi-gradient SARSA, with tile coding\nturning the continuous "
                           "Mountain Car state into {} active features out of {} per action",
-                          s.tilings, make_coder(s).num_features()));
+                          s.tilings, features));
+  print_control_steps(out, steps);
+  out.pause("one step by hand");
   const SemiGradientSarsa agent = print_surfaces(out, s, counts, alpha);
   out.pause("Figure 10.1");
   print_alpha_curves(out, s, alpha);
