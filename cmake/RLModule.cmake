@@ -29,6 +29,24 @@ endfunction()
 
 set_property(GLOBAL PROPERTY RL_INSTALLED_TARGETS "")
 
+# Precompiled headers. Most of a translation unit's compile time is spent parsing the standard
+# library, Eigen and fmt (about 150,000 lines), so each module compiles them once into a PCH.
+# The PCH is PRIVATE: it never reaches a project that links the installed toolkit, and every
+# source still includes what it uses (the build works with RL_PCH=OFF).
+option(RL_PCH "Precompile the heavy standard, Eigen and fmt headers per module" ON)
+set(RL_PCH_HEADERS
+  <algorithm> <array> <cmath> <cstdint> <functional> <limits> <memory> <optional> <span>
+  <stdexcept> <string> <string_view> <utility> <vector> <fmt/format.h>)
+
+# rl_target_pch(<target> [HEADERS ...]): the common headers (and any extra ones) precompiled for
+# <target>.
+function(rl_target_pch target)
+  cmake_parse_arguments(ARG "" "" "HEADERS" ${ARGN})
+  if(RL_PCH)
+    target_precompile_headers(${target} PRIVATE ${RL_PCH_HEADERS} ${ARG_HEADERS})
+  endif()
+endfunction()
+
 function(rl_add_module name)
   cmake_parse_arguments(ARG "" "FOLDER" "SOURCES;HEADERS;DEPS" ${ARGN})
   if(NOT ARG_FOLDER)
@@ -38,6 +56,12 @@ function(rl_add_module name)
     set(scope PUBLIC)
     add_library(rl_${name} ${ARG_SOURCES} ${ARG_HEADERS})
     rl_target_warnings(rl_${name})
+    # Eigen only where the module sees it (rl::text links fmt alone).
+    if("Eigen3::Eigen" IN_LIST ARG_DEPS OR "rl::mdp" IN_LIST ARG_DEPS)
+      rl_target_pch(rl_${name} HEADERS <Eigen/Core>)
+    else()
+      rl_target_pch(rl_${name})
+    endif()
   else()
     # A module that has no sources yet is a header-only (INTERFACE) library.
     set(scope INTERFACE)

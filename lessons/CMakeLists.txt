@@ -15,6 +15,7 @@ add_library(rl_lesson_bodies OBJECT ${lesson_sources})
 target_link_libraries(rl_lesson_bodies PUBLIC rl::cli rl::text rl::mdp rl::bandits rl::tabular
   rl::planning rl::deep)
 rl_target_warnings(rl_lesson_bodies)
+rl_target_pch(rl_lesson_bodies HEADERS <Eigen/Core>)
 
 set(RL_LESSON_NAMES "")
 foreach(src ${lesson_sources})
@@ -30,4 +31,6 @@ foreach(src ${lesson_sources})
   list(APPEND RL_LESSON_NAMES ${lesson})
   install(TARGETS ${lesson} RUNTIME DESTINATION bin)
 endforeach()
+# `cmake --build --preset dev` builds this target: the libraries and the lessons, no tests.
+add_custom_target(lessons DEPENDS ${RL_LESSON_NAMES})
 set(RL_LESSON_NAMES ${RL_LESSON_NAMES} PARENT_SCOPE)

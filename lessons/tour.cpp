@@ -1,14 +1,18 @@
-// tour: lists every lesson and walks through a short demo of each.
+// tour: a short guided walk through the lessons (one picture each), every lesson's demo with
+// --full, or one lesson's demo with `tour LESSON`.
 //
 // The list comes from the lesson registry (every lessons/*.cpp registers itself), so a new lesson
 // appears here without editing this file.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
 
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/registry.hpp"
@@ -95,12 +99,67 @@ void text_demo(rl::cli::Output& out) {
             {.title = "Geometric decay", .x_label = "k", .y_label = "", .width = 80, .height = 10});
 }
 
+// Where the lesson binaries are, as a path to type from the current directory
+// ("build/dev/bin/lesson-dp"); the bare name when that cannot be told.
+std::string command_for(const std::string& lesson) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return lesson;
+  std::filesystem::path dir = exe.parent_path();
+  const std::filesystem::path relative = std::filesystem::relative(dir, ec);
+  if (!ec && !relative.empty() && relative.native().rfind("..", 0) != 0) dir = relative;
+  return (dir / lesson).string();
+}
+
+// One lesson's --quick demo, in the tour's seed and style.
+int run_demo(rl::cli::Output& out, const rl::cli::CommonOptions& opts, const LessonInfo& info) {
+  std::vector<std::string> args = {info.name, "--quick", "--seed", std::to_string(opts.seed)};
+  if (opts.ascii) args.push_back("--ascii");
+  args.push_back("--color");
+  args.push_back(out.style().color ? "always" : "never");
+  if (!opts.csv_dir.empty()) {
+    args.push_back("--csv");
+    args.push_back(opts.csv_dir + "/" + info.name);
+  }
+  std::vector<char*> argv_lesson;
+  for (std::string& a : args) argv_lesson.push_back(a.data());
+  argv_lesson.push_back(nullptr);
+  std::fflush(stdout);
+  return rl::cli::run_lesson(info.name, static_cast<int>(args.size()), argv_lesson.data());
+}
+
+// The short tour: for each lesson one line on what it teaches, its signature picture, and the
+// command that runs it in full.
+void guided_walk(rl::cli::Output& out, const std::vector<LessonInfo>& lessons) {
+  out.heading("RL Toolkit tour",
+              "One lesson per topic, in course order. Each shows one picture here; run it for the rest.");
+  bool first = true;
+  for (const LessonInfo& info : lessons) {
+    if (!first) out.line();
+    first = false;
+    out.line(rl::text::paint(fmt::format("{}  {}", info.name, info.summary), "1", out.style()));
+    if (info.preview != nullptr) info.preview(out);
+    std::string run = fmt::format("  run: {}", command_for(info.name));
+    const std::string figure = fmt::format("   (reproduces {})", info.figure);
+    if (!info.figure.empty() && rl::text::display_width(run + figure) <= 100) run += figure;
+    out.line(rl::text::paint(run, "2", out.style()));
+    out.pause(info.name);
+  }
+  out.line();
+  out.line("Every lesson takes --help, --seed N, --quick, --csv DIR, --color, --ascii, --step, --trace.");
+  out.line("tour --full runs every lesson's --quick demo; tour LESSON runs one of them.");
+}
+
 int run_tour(int argc, char** argv) {
   rl::cli::LessonApp app("tour", "A walk through the toolkit's lessons, and a list of them");
   bool list_only = false;
   bool markdown = false;
+  bool full = false;
+  std::string only;
   app.add_flag("--list", list_only, "Only list the lessons");
   app.add_flag("--markdown", markdown, "Print the lesson catalogue as the README's Markdown table");
+  app.add_flag("--full", full, "Run every lesson's --quick demo in turn (a long read)");
+  app.app().add_option("lesson", only, "Run this lesson's --quick demo only")->type_name("LESSON");
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   rl::cli::Output& out = app.out();
   const std::vector<LessonInfo> lessons = other_lessons();
@@ -108,32 +167,37 @@ int run_tour(int argc, char** argv) {
     print_markdown(out);
     return 0;
   }
+  const rl::cli::CommonOptions& opts = app.options();
+  if (!only.empty()) {
+    std::string allowed;
+    for (const LessonInfo& info : lessons) {
+      if (info.name == only) return run_demo(out, opts, info);
+      allowed += (allowed.empty() ? "" : ", ") + info.name;
+    }
+    fmt::print(stderr, "tour: LESSON '{}' is not a lesson; allowed: {}\n", only, allowed);
+    fmt::print(stderr, "Usage: tour [OPTIONS] [LESSON]   (tour --help lists them)\n");
+    return 2;
+  }
+  if (list_only) {
+    out.heading("RL Toolkit tour", "Reinforcement learning and planning, one small lesson per topic");
+    print_catalogue(out, lessons);
+    return 0;
+  }
+  if (!full) {
+    if (lessons.empty()) {
+      text_demo(out);
+      return 0;
+    }
+    guided_walk(out, lessons);
+    return 0;
+  }
 
   out.heading("RL Toolkit tour", "Reinforcement learning and planning, one small lesson per topic");
   print_catalogue(out, lessons);
-  if (list_only) return 0;
-
-  if (lessons.empty()) {
-    text_demo(out);
-  }
-  // Each lesson's quick demo, with the tour's seed and style.
-  const rl::cli::CommonOptions& opts = app.options();
+  if (lessons.empty()) text_demo(out);
   for (const LessonInfo& info : lessons) {
     out.heading(fmt::format("tour: {} --quick", info.name), info.summary);
-    std::vector<std::string> args = {info.name, "--quick", "--seed", std::to_string(opts.seed)};
-    if (opts.ascii) args.push_back("--ascii");
-    args.push_back("--color");
-    args.push_back(out.style().color ? "always" : "never");
-    if (!opts.csv_dir.empty()) {
-      args.push_back("--csv");
-      args.push_back(opts.csv_dir + "/" + info.name);
-    }
-    std::vector<char*> argv_lesson;
-    for (std::string& a : args) argv_lesson.push_back(a.data());
-    argv_lesson.push_back(nullptr);
-    std::fflush(stdout);
-    const int rc =
-        rl::cli::run_lesson(info.name, static_cast<int>(args.size()), argv_lesson.data());
+    const int rc = run_demo(out, opts, info);
     if (rc != 0) return rc;
     out.pause(info.name);
   }
@@ -143,7 +207,7 @@ int run_tour(int argc, char** argv) {
     out.line("No lesson binaries are built yet; the renderers above are what they will use.");
   }
   for (const LessonInfo& info : lessons) {
-    out.line(fmt::format("  {:<18} {}", info.name, "run it in full: build/dev/bin/" + info.name));
+    out.line(fmt::format("  {:<18} run it in full: {}", info.name, command_for(info.name)));
   }
   out.line(
       "  Every lesson takes --help, --seed N, --quick, --csv DIR, --color, --ascii, --step, "
@@ -152,7 +216,7 @@ int run_tour(int argc, char** argv) {
 }
 
 const rl::cli::Registrar registrar{{.name = "tour",
-                                    .summary = "lists every lesson and runs a short demo of each",
+                                    .summary = "a short guided walk: one picture per lesson (--full runs every demo)",
                                     .figure = "",
                                     .run = run_tour,
                                     .order = 0}};

@@ -13,6 +13,17 @@ function(rl_add_test_folder folder)
   target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${target} PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rl_target_warnings(${target})
+  # Every test binary has the same flags, so the first one's PCH (GoogleTest, gmock, Eigen, fmt
+  # and the standard headers) serves them all.
+  if(RL_PCH)
+    get_property(pch_owner GLOBAL PROPERTY RL_TEST_PCH_OWNER)
+    if(pch_owner)
+      target_precompile_headers(${target} REUSE_FROM ${pch_owner})
+    else()
+      rl_target_pch(${target} HEADERS <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core>)
+      set_property(GLOBAL PROPERTY RL_TEST_PCH_OWNER ${target})
+    endif()
+  endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 endfunction()
 
