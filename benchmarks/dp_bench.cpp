@@ -3,7 +3,8 @@
 // Problems: the N×N open gridworld (4 actions, −1 per step, absorbing goal; N = 100, 300, 1000)
 // and a random MDP (S = 10^5, A = 4, 5 successors per pair), both at γ = 0.99.
 // Counters: `backups/s` = state-action backups per second (pairs × sweeps / time); for the
-// solve benchmarks also the sweeps and policy-iteration rounds to convergence.
+// solve benchmarks also the sweeps and policy-iteration rounds to convergence. The last group
+// builds and solves the large open maps of lesson-dp --map at γ = 1 (N = 100 and 1000).
 //
 //   cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
 //   cmake --build build/release --target bench-dp && build/release/bin/bench-dp
@@ -151,16 +152,20 @@ BENCHMARK(BM_ValueIterationSolve_Grid)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// evaluation 0: exact (sparse LU); 1: iterative, in place, backwards from the goal.
+// evaluation 0: exact (sparse LU); 1: iterative, in place, backwards from the goal; 2: modified
+// (the same sweeps, improved early while the policy still changes; see EvaluationMethod).
+EvaluationMethod evaluation_method(long long arg) {
+  if (arg == 0) return EvaluationMethod::Exact;
+  return arg == 1 ? EvaluationMethod::Iterative : EvaluationMethod::Modified;
+}
+
 void BM_PolicyIterationSolve_Grid(benchmark::State& state) {
   const FiniteMdp& mdp = gridworld(static_cast<int>(state.range(0)));
-  const bool exact = state.range(1) == 0;
-  const rl::tabular::PolicyIterationOptions options{
-      .gamma = kGamma,
-      .evaluation = exact ? EvaluationMethod::Exact : EvaluationMethod::Iterative,
-      .theta = kTolerance,
-      .mode = SweepMode::InPlace,
-      .order = StateOrder::BackwardFromTerminals};
+  const rl::tabular::PolicyIterationOptions options{.gamma = kGamma,
+                                                    .evaluation = evaluation_method(state.range(1)),
+                                                    .theta = kTolerance,
+                                                    .mode = SweepMode::InPlace,
+                                                    .order = StateOrder::BackwardFromTerminals};
   int iterations = 0;
   int sweeps = 0;
   for (auto _ : state) {
@@ -174,8 +179,48 @@ void BM_PolicyIterationSolve_Grid(benchmark::State& state) {
   state.counters["sweeps"] = sweeps;
 }
 BENCHMARK(BM_PolicyIterationSolve_Grid)
-    ->ArgNames({"N", "iterative"})
-    ->ArgsProduct({{100, 300}, {0, 1}})
+    ->ArgNames({"N", "evaluation"})
+    ->ArgsProduct({{100, 300}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// --- Large maps as lesson-dp --map loads them: γ = 1, −1 a step, S and G in opposite corners. --
+
+// Building the model: MdpBuilder::build() && moves the names and the grid into the FiniteMdp
+// and frees the transitions (N = 1000: 10^6 states, 4·10^6 outcomes).
+void BM_BuildOpenGridworld(benchmark::State& state) {
+  for (auto _ : state) {
+    const FiniteMdp mdp = rl::mdp::open_gridworld(static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(mdp.num_outcomes());
+  }
+}
+BENCHMARK(BM_BuildOpenGridworld)->ArgNames({"N"})->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// Modified policy iteration at γ = 1 (where a full evaluation of the random policy mixes very
+// slowly), in place backwards from the goal, θ = 1e-4 as the lesson's comparison.
+void BM_ModifiedPolicyIterationGamma1_Grid(benchmark::State& state) {
+  const FiniteMdp& mdp = gridworld(static_cast<int>(state.range(0)));
+  const rl::tabular::PolicyIterationOptions options{.gamma = 1.0,
+                                                    .evaluation = EvaluationMethod::Modified,
+                                                    .theta = 1e-4,
+                                                    .mode = SweepMode::InPlace,
+                                                    .order = StateOrder::BackwardFromTerminals};
+  int iterations = 0;
+  int sweeps = 0;
+  for (auto _ : state) {
+    const rl::tabular::PolicyIterationResult r = rl::tabular::policy_iteration(mdp, options);
+    iterations = r.iterations;
+    sweeps = 0;
+    for (int s : r.sweeps_per_iteration) sweeps += s;
+    if (!r.converged) state.SkipWithError("policy iteration did not converge");
+  }
+  state.counters["iterations"] = iterations;
+  state.counters["sweeps"] = sweeps;
+}
+BENCHMARK(BM_ModifiedPolicyIterationGamma1_Grid)
+    ->ArgNames({"N"})
+    ->Arg(100)
+    ->Arg(1000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

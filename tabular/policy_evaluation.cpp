@@ -168,7 +168,16 @@ IterativePolicyEvaluation::IterativePolicyEvaluation(const FiniteMdp& mdp,
                                                      const TabularPolicy& policy,
                                                      const EvaluationOptions& options,
                                                      Values initial)
-    : options_(options), chain_(mdp, policy), v_(std::move(initial)) {
+    : IterativePolicyEvaluation(mdp, policy, options, std::move(initial),
+                                options.mode == SweepMode::InPlace
+                                    ? sweep_order(mdp, options.order)
+                                    : std::vector<State>{}) {}
+
+IterativePolicyEvaluation::IterativePolicyEvaluation(const FiniteMdp& mdp,
+                                                     const TabularPolicy& policy,
+                                                     const EvaluationOptions& options,
+                                                     Values initial, std::vector<State> order)
+    : options_(options), chain_(mdp, policy), v_(std::move(initial)), order_(std::move(order)) {
   validate(options);
   if (v_.size() != mdp.num_states()) {
     throw InvalidModel(fmt::format("evaluate_policy: initial values have {} entries, expected {}",
@@ -182,8 +191,9 @@ IterativePolicyEvaluation::IterativePolicyEvaluation(const FiniteMdp& mdp,
       bounds_ = split_rows(chain_.state_begin, options.threads);
       part_delta_.assign(static_cast<std::size_t>(options.threads), PartResult{});
     }
-  } else {
-    order_ = sweep_order(mdp, options.order);
+  } else if (order_.size() != static_cast<std::size_t>(mdp.num_states())) {
+    throw InvalidModel(fmt::format("evaluate_policy: the sweep order has {} states, expected {}",
+                                   order_.size(), mdp.num_states()));
   }
 }
 

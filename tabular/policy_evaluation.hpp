@@ -50,6 +50,11 @@ class IterativePolicyEvaluation {
                             const EvaluationOptions& options);  // from v₀ = 0
   IterativePolicyEvaluation(const FiniteMdp& mdp, const TabularPolicy& policy,
                             const EvaluationOptions& options, Values initial);
+  // The same with the in-place visiting order given, as sweep_order(mdp, options.order) computes
+  // it (for callers that evaluate many policies of one MDP, such as policy iteration).
+  IterativePolicyEvaluation(const FiniteMdp& mdp, const TabularPolicy& policy,
+                            const EvaluationOptions& options, Values initial,
+                            std::vector<State> order);
   ~IterativePolicyEvaluation();
   IterativePolicyEvaluation(const IterativePolicyEvaluation&) = delete;
   IterativePolicyEvaluation& operator=(const IterativePolicyEvaluation&) = delete;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -98,6 +99,39 @@ int count_changed_states(const FiniteMdp& mdp, const TabularPolicy& old_policy,
     }
   }
   return changed;
+}
+
+bool is_greedy_for(const FiniteMdp& mdp, const TabularPolicy& policy, const Values& v,
+                   double gamma, double tie_tolerance) {
+  detail::check_gamma("is_greedy_for", gamma);
+  detail::check_tie_tolerance("is_greedy_for", tie_tolerance);
+  check_sizes("is_greedy_for: policy", mdp, policy.num_states(), policy.num_actions());
+  if (v.size() != mdp.num_states()) {
+    throw InvalidModel(fmt::format("is_greedy_for: v has {} entries, expected {} (one per state)",
+                                   v.size(), mdp.num_states()));
+  }
+  std::vector<double> q;  // q(s,a) of the legal pairs of one state (eq. 4.6)
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    q.clear();
+    double best = -std::numeric_limits<double>::infinity();
+    for (int k = mdp.pair_begin(s); k < mdp.pair_end(s); ++k) {
+      double expected = 0.0;
+      for (const mdp::Outcome& o : mdp.pair_outcomes(k)) {
+        if (!o.terminal) expected += o.prob * v[o.next];
+      }
+      q.push_back(mdp.pair_reward(k) + gamma * expected);
+      best = std::max(best, q.back());
+    }
+    const double cutoff = best - tie_tolerance * std::max(1.0, std::abs(best));
+    for (int k = mdp.pair_begin(s); k < mdp.pair_end(s); ++k) {
+      const double pi = policy.prob(s, mdp.pair_action(k));
+      // Not greedy: below the cutoff, or no comparison possible (NaN), as in greedy_policy.
+      if (pi > 0.0 && !(q[static_cast<std::size_t>(k - mdp.pair_begin(s))] >= cutoff)) {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 bool is_policy_stable(const FiniteMdp& mdp, const TabularPolicy& old_policy,

@@ -41,4 +41,12 @@ bool is_policy_stable(const FiniteMdp& mdp, const TabularPolicy& old_policy,
 int count_changed_states(const FiniteMdp& mdp, const TabularPolicy& old_policy,
                          const ActionSets& greedy_actions);
 
+// Whether every action π takes is greedy for v (eq. 4.9 with the tie tolerance of
+// greedy_policy): the same answer as
+//   count_changed_states(mdp, π, improve_policy(mdp, v, γ, tie_tolerance).actions) == 0
+// but computed state by state without building q or the greedy policy, and stopping at the first
+// state where π takes a non-greedy action (modified policy iteration asks this often).
+bool is_greedy_for(const FiniteMdp& mdp, const TabularPolicy& policy, const Values& v,
+                   double gamma, double tie_tolerance = 1e-9);
+
 }  // namespace rl::tabular

@@ -93,5 +93,40 @@ TEST(PolicyStable, SwitchingBetweenTiedActionsIsNotAChange) {
   EXPECT_EQ(count_changed_states(mdp, TabularPolicy::deterministic(mdp, one_bad), g.actions), 1);
 }
 
+TEST(IsGreedyFor, ByHandOnTheBookValues) {
+  // Figure 4.1: w.r.t. v_random of Example 4.1 the greedy actions of (1,1) are up and left.
+  const auto mdp = mdp::small_gridworld_4_1();
+  const Values v = Eigen::Map<const Eigen::VectorXd>(testing::kGridworld41RandomValues.data(), 16);
+  EXPECT_FALSE(is_greedy_for(mdp, TabularPolicy::uniform(mdp), v, 1.0));
+  // One greedy action per state, read off the table by hand: the neighbour (or, off the grid,
+  // the state itself) with the largest v_random; the terminal corners' entries are ignored.
+  const std::vector<Action> greedy_choice = {0, 2, 2, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 3, 3, 0};
+  EXPECT_TRUE(is_greedy_for(mdp, TabularPolicy::deterministic(mdp, greedy_choice), v, 1.0));
+  std::vector<Action> one_bad = greedy_choice;
+  one_bad[5] = 1;  // down from (1,1): q = −1 + v(2,1) = −21 < −15
+  EXPECT_FALSE(is_greedy_for(mdp, TabularPolicy::deterministic(mdp, one_bad), v, 1.0));
+}
+
+TEST(IsGreedyFor, AgreesWithCountingChangedStates) {
+  // The shortcut must give the answer of the plain route: improve, then count changed states.
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto mdp = testing::random_test_mdp(30, 3, seed, 2);
+    Rng rng = make_rng(seed + 100);
+    Values v(30);
+    for (int s = 0; s < 30; ++s) v[s] = std::round(4.0 * uniform01(rng));  // many ties
+    const GreedyPolicy g = improve_policy(mdp, v, 0.9);
+    std::vector<Action> first(30, 0);
+    for (State s = 0; s < 30; ++s) {
+      if (!g.actions[s].empty()) first[static_cast<std::size_t>(s)] = g.actions[s].front();
+    }
+    for (const TabularPolicy& pi :
+         {TabularPolicy::uniform(mdp), testing::random_policy(mdp, seed), g.policy,
+          TabularPolicy::deterministic(mdp, first)}) {
+      EXPECT_EQ(is_greedy_for(mdp, pi, v, 0.9), count_changed_states(mdp, pi, g.actions) == 0);
+    }
+    EXPECT_TRUE(is_greedy_for(mdp, g.policy, v, 0.9));
+  }
+}
+
 }  // namespace
 }  // namespace rl::tabular

@@ -1,5 +1,7 @@
 #include "tabular/policy_iteration.hpp"
 
+#include <cmath>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -135,11 +137,82 @@ TEST(PolicyIteration, NeverTerminatingPolicyIsReported) {
   EXPECT_EQ(r.sweeps_per_iteration, std::vector<int>{200});
 }
 
+TEST(PolicyIteration, ModifiedEvaluationEndsAsPolicyIterationDoes) {
+  // Early improvement changes the path, not the end: the same stable policy and v_π* as the
+  // exact solve (and as a dense solve of the final policy), for any check interval.
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const auto mdp = testing::random_test_mdp(40, 3, seed, 2);
+    const PolicyIterationResult exact = policy_iteration(mdp, {.gamma = 0.9});
+    for (int check : {1, 3, 32}) {
+      const PolicyIterationResult modified = policy_iteration(
+          mdp, {.gamma = 0.9,
+                .evaluation = EvaluationMethod::Modified,
+                .theta = 1e-12,
+                .sweeps_per_check = check});
+      ASSERT_TRUE(modified.converged);
+      EXPECT_LT((exact.values - modified.values).lpNorm<Eigen::Infinity>(), 1e-9);
+      EXPECT_EQ(exact.optimal_actions, modified.optimal_actions);
+      const Values v_pi = testing::dense_policy_values(mdp, modified.policy, 0.9);
+      EXPECT_LT((modified.values - v_pi).lpNorm<Eigen::Infinity>(), 1e-9);
+      // It stops only after an evaluation that converged and found the policy stable.
+      EXPECT_LT(modified.residuals.back(), 1e-12);
+      EXPECT_EQ(modified.changed_states.back(), 0);
+    }
+  }
+}
+
+TEST(PolicyIteration, ModifiedSolvesExample41) {
+  const auto mdp = mdp::small_gridworld_4_1();
+  const PolicyIterationResult r = policy_iteration(
+      mdp, {.gamma = 1.0, .evaluation = EvaluationMethod::Modified, .theta = 1e-12,
+            .sweeps_per_check = 2});
+  ASSERT_TRUE(r.converged);
+  for (int row = 0; row < 4; ++row) {
+    for (int col = 0; col < 4; ++col) {
+      EXPECT_NEAR(r.values[4 * row + col], -std::min(row + col, 6 - row - col), 1e-9);
+    }
+  }
+  EXPECT_THAT(r.optimal_actions[5], ElementsAre(0, 2));  // (1,1): up and left, a tie kept
+  // The random policy takes every action, so it stops being greedy as soon as neighbouring
+  // values differ: it is improved at the first check, after 2 sweeps.
+  EXPECT_EQ(r.sweeps_per_iteration.front(), 2);
+}
+
+TEST(PolicyIteration, ModifiedNeedsFarFewerSweepsOnTheOpenGridworld) {
+  // From the random policy at γ = 0.99 every full evaluation mixes slowly; modified evaluation
+  // improves the policy as soon as it is no longer greedy.
+  const auto mdp = mdp::open_gridworld(30);
+  const PolicyIterationOptions base{.gamma = 0.99,
+                                    .evaluation = EvaluationMethod::Iterative,
+                                    .theta = 1e-8,
+                                    .order = StateOrder::BackwardFromTerminals};
+  PolicyIterationOptions modified_options = base;
+  modified_options.evaluation = EvaluationMethod::Modified;
+  const PolicyIterationResult full = policy_iteration(mdp, base);
+  const PolicyIterationResult modified = policy_iteration(mdp, modified_options);
+  ASSERT_TRUE(full.converged && modified.converged);
+  auto total = [](const std::vector<int>& sweeps) {
+    int n = 0;
+    for (int s : sweeps) n += s;
+    return n;
+  };
+  EXPECT_LT(2 * total(modified.sweeps_per_iteration), total(full.sweeps_per_iteration));
+  EXPECT_EQ(full.optimal_actions, modified.optimal_actions);
+  // v*(s) = −(1 − γ^d) / (1 − γ) with d the Manhattan distance to the goal.
+  for (int row = 0; row < 30; ++row) {
+    for (int col = 0; col < 30; ++col) {
+      const int d = (29 - row) + (29 - col);
+      EXPECT_NEAR(modified.values[30 * row + col], -(1 - std::pow(0.99, d)) / 0.01, 1e-6);
+    }
+  }
+}
+
 TEST(PolicyIteration, BadOptions) {
   const auto mdp = mdp::small_gridworld_4_1();
   EXPECT_THROW(policy_iteration(mdp, {.gamma = 2.0}), InvalidOption);
   EXPECT_THROW(policy_iteration(mdp, {.max_iterations = 0}), InvalidOption);
   EXPECT_THROW(policy_iteration(mdp, {.tie_tolerance = -1e-3}), InvalidOption);
+  EXPECT_THROW(policy_iteration(mdp, {.sweeps_per_check = 0}), InvalidOption);
   EXPECT_THROW(policy_iteration(mdp, {}, TabularPolicy(16, 4)), InvalidModel);
 }
 
