@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include <fmt/format.h>
@@ -207,31 +208,50 @@ GridLayout checked_grid(GridLayout grid, int num_states) {
 
 }  // namespace
 
-FiniteMdp MdpBuilder::build() const {
-  if (num_states_ == 0) throw InvalidModel("the model has no states");
-  if (num_actions_ == 0) throw InvalidModel("the model has no actions");
+FiniteMdp MdpBuilder::build() const& {
+  return build_from(*this);
+}
 
-  const auto& snames = state_names_;
-  const auto& anames = action_names_;
+FiniteMdp MdpBuilder::build() && {
+  return build_from(std::move(*this));
+}
+
+template <typename Self>
+FiniteMdp MdpBuilder::build_from(Self&& self) {
+  // Consuming: the builder's own data may be reordered and moved out (see build() &&).
+  constexpr bool consume = !std::is_const_v<std::remove_reference_t<Self>>;
+  const int num_states = self.num_states_;
+  const int num_actions = self.num_actions_;
+  const std::vector<bool>& terminal = self.terminal_;
+  if (num_states == 0) throw InvalidModel("the model has no states");
+  if (num_actions == 0) throw InvalidModel("the model has no actions");
+
+  const auto& snames = self.state_names_;
+  const auto& anames = self.action_names_;
   auto pair_label = [&](State s, Action a) {
     return state_label(s, snames) + ", " + action_label(a, anames);
   };
 
   // Sort the entries by (s, a), keeping the order in which outcomes of one pair were added.
-  // Builders that add transitions in state order (most do) skip the copy and the sort.
+  // Builders that add transitions in state order (most do) skip the sort; a consuming build
+  // sorts the builder's own entries instead of a copy.
   const auto by_pair = [](const Entry& x, const Entry& y) {
     return x.s != y.s ? x.s < y.s : x.a < y.a;
   };
   std::vector<Entry> sorted_copy;
-  if (!std::is_sorted(entries_.begin(), entries_.end(), by_pair)) {
-    sorted_copy = entries_;
-    std::stable_sort(sorted_copy.begin(), sorted_copy.end(), by_pair);
+  if (!std::is_sorted(self.entries_.begin(), self.entries_.end(), by_pair)) {
+    if constexpr (consume) {
+      std::stable_sort(self.entries_.begin(), self.entries_.end(), by_pair);
+    } else {
+      sorted_copy = self.entries_;
+      std::stable_sort(sorted_copy.begin(), sorted_copy.end(), by_pair);
+    }
   }
-  const std::vector<Entry>& entries = sorted_copy.empty() ? entries_ : sorted_copy;
+  const std::vector<Entry>& entries = sorted_copy.empty() ? self.entries_ : sorted_copy;
 
   // Check every outcome on its own.
   for (const Entry& e : entries) {
-    if (terminal_[static_cast<std::size_t>(e.s)]) {
+    if (terminal[static_cast<std::size_t>(e.s)]) {
       throw InvalidModel(fmt::format("{} is terminal but has a transition for {}",
                                      state_label(e.s, snames), action_label(e.a, anames)));
     }
@@ -243,9 +263,9 @@ FiniteMdp MdpBuilder::build() const {
       throw InvalidModel(
           fmt::format("{}: probability {} is negative", pair_label(e.s, e.a), e.prob));
     }
-    if (e.next < 0 || e.next >= num_states_) {
+    if (e.next < 0 || e.next >= num_states) {
       throw InvalidModel(fmt::format("{}: next state {} is out of range [0, {})",
-                                     pair_label(e.s, e.a), e.next, num_states_));
+                                     pair_label(e.s, e.a), e.next, num_states));
     }
     if (!std::isfinite(e.reward)) {
       throw InvalidModel(
@@ -254,21 +274,18 @@ FiniteMdp MdpBuilder::build() const {
   }
 
   FiniteMdp mdp;
-  mdp.name_ = name_;
-  mdp.state_names_ = state_names_;
-  mdp.action_names_ = action_names_;
-  mdp.gamma_ = gamma_;
-  mdp.terminal_ = terminal_;
-  for (State s = 0; s < num_states_; ++s) {
-    if (terminal_[static_cast<std::size_t>(s)]) mdp.terminal_list_.push_back(s);
+  mdp.gamma_ = self.gamma_;
+  mdp.terminal_ = terminal;
+  for (State s = 0; s < num_states; ++s) {
+    if (terminal[static_cast<std::size_t>(s)]) mdp.terminal_list_.push_back(s);
   }
 
   // Pack into CSR: one pass over the sorted entries, a new pair whenever (s, a) changes.
   mdp.outcomes_.reserve(entries.size());
-  mdp.state_pair_begin_.assign(static_cast<std::size_t>(num_states_) + 1, 0);
+  mdp.state_pair_begin_.assign(static_cast<std::size_t>(num_states) + 1, 0);
   mdp.pair_outcome_begin_.push_back(0);
   std::size_t i = 0;
-  for (State s = 0; s < num_states_; ++s) {
+  for (State s = 0; s < num_states; ++s) {
     mdp.state_pair_begin_[static_cast<std::size_t>(s)] = static_cast<int>(mdp.pair_action_.size());
     while (i < entries.size() && entries[i].s == s) {
       const Action a = entries[i].a;
@@ -280,7 +297,7 @@ FiniteMdp MdpBuilder::build() const {
         reward += e.prob * e.reward;
         mdp.outcomes_.push_back(
             Outcome{e.prob, e.next, e.reward,
-                    static_cast<bool>(terminal_[static_cast<std::size_t>(e.next)])});
+                    static_cast<bool>(terminal[static_cast<std::size_t>(e.next)])});
       }
       if (!(std::abs(total_prob - 1.0) <= kProbTolerance)) {
         throw InvalidModel(fmt::format("{}: probabilities sum to {:.12g}, expected 1 (within 1e-9)",
@@ -292,25 +309,30 @@ FiniteMdp MdpBuilder::build() const {
     }
     if (mdp.state_pair_begin_[static_cast<std::size_t>(s)] ==
             static_cast<int>(mdp.pair_action_.size()) &&
-        !terminal_[static_cast<std::size_t>(s)]) {
+        !terminal[static_cast<std::size_t>(s)]) {
       throw InvalidModel(
           fmt::format("{} is not terminal but has no actions", state_label(s, snames)));
     }
   }
-  mdp.state_pair_begin_[static_cast<std::size_t>(num_states_)] =
+  mdp.state_pair_begin_[static_cast<std::size_t>(num_states)] =
       static_cast<int>(mdp.pair_action_.size());
+  if constexpr (consume) {
+    // Packed: the transitions are no longer needed (the largest part of a big builder).
+    sorted_copy.clear();
+    std::vector<Entry>().swap(self.entries_);
+  }
 
   // Start distribution d0: given, or uniform over the non-terminal states.
-  mdp.start_ = Eigen::VectorXd::Zero(num_states_);
-  if (start_) {
-    const std::vector<double>& d0 = *start_;
-    if (d0.size() != static_cast<std::size_t>(num_states_)) {
+  mdp.start_ = Eigen::VectorXd::Zero(num_states);
+  if (self.start_) {
+    const std::vector<double>& d0 = *self.start_;
+    if (d0.size() != static_cast<std::size_t>(num_states)) {
       throw InvalidModel(
           fmt::format("start distribution: has {} entries, expected {} (one per state)", d0.size(),
-                      num_states_));
+                      num_states));
     }
     double total = 0.0;
-    for (State s = 0; s < num_states_; ++s) {
+    for (State s = 0; s < num_states; ++s) {
       const double p = d0[static_cast<std::size_t>(s)];
       if (!std::isfinite(p)) {
         throw InvalidModel(fmt::format("start distribution: d0({}) = {} is not finite", s, p));
@@ -318,7 +340,7 @@ FiniteMdp MdpBuilder::build() const {
       if (p < 0.0) {
         throw InvalidModel(fmt::format("start distribution: d0({}) = {} is negative", s, p));
       }
-      if (p > 0.0 && terminal_[static_cast<std::size_t>(s)]) {
+      if (p > 0.0 && terminal[static_cast<std::size_t>(s)]) {
         throw InvalidModel(fmt::format("start distribution: d0({}) = {} puts mass on terminal {}",
                                        s, p, state_label(s, snames)));
       }
@@ -330,16 +352,32 @@ FiniteMdp MdpBuilder::build() const {
           "start distribution: probabilities sum to {:.12g}, expected 1 (within 1e-9)", total));
     }
   } else {
-    const int non_terminal = num_states_ - static_cast<int>(mdp.terminal_list_.size());
+    const int non_terminal = num_states - static_cast<int>(mdp.terminal_list_.size());
     if (non_terminal == 0) {
       throw InvalidModel("start distribution: every state is terminal, there is no start state");
     }
-    for (State s = 0; s < num_states_; ++s) {
-      if (!terminal_[static_cast<std::size_t>(s)]) mdp.start_[s] = 1.0 / non_terminal;
+    for (State s = 0; s < num_states; ++s) {
+      if (!terminal[static_cast<std::size_t>(s)]) mdp.start_[s] = 1.0 / non_terminal;
     }
   }
 
-  if (grid_) mdp.grid_ = checked_grid(*grid_, num_states_);
+  // The last step that can throw; then the names, which every message above may use.
+  if (self.grid_) {
+    if constexpr (consume) {
+      mdp.grid_ = checked_grid(std::move(*self.grid_), num_states);
+    } else {
+      mdp.grid_ = checked_grid(*self.grid_, num_states);
+    }
+  }
+  if constexpr (consume) {
+    mdp.name_ = std::move(self.name_);
+    mdp.state_names_ = std::move(self.state_names_);
+    mdp.action_names_ = std::move(self.action_names_);
+  } else {
+    mdp.name_ = self.name_;
+    mdp.state_names_ = self.state_names_;
+    mdp.action_names_ = self.action_names_;
+  }
   return mdp;
 }
 

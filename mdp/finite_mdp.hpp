@@ -114,6 +114,7 @@ class FiniteMdp {
 //   ...
 //   b.set_terminal(2).set_start(0);
 //   FiniteMdp mdp = b.build();                // throws rl::InvalidModel on any error
+//   FiniteMdp mdp = std::move(b).build();     // the same, moving the data out of b (large models)
 //
 // An action is legal in s exactly when some transition is added for (s, a). Several entries for
 // the same (s, a, s', r) are kept as separate outcomes (their probabilities add).
@@ -141,7 +142,13 @@ class MdpBuilder {
   // without actions; an empty model; a start distribution that is negative, does not sum to 1, or
   // puts mass on a terminal state. Without set_start*, the start is uniform over non-terminal
   // states.
-  FiniteMdp build() const;
+  //
+  // build() const& copies what it needs and leaves the builder as it was. build() && (called as
+  // std::move(builder).build(), or on a temporary) moves the names and the grid into the model
+  // and frees the collected transitions before it returns, so a large model is not held twice.
+  // Afterwards (or when it throws) the builder is valid but unspecified: do not build it again.
+  FiniteMdp build() const&;
+  FiniteMdp build() &&;
 
  private:
   struct Entry {
@@ -161,6 +168,10 @@ class MdpBuilder {
   std::optional<std::vector<double>> start_;
   double gamma_ = 1.0;
   std::optional<GridLayout> grid_;
+
+  // The one body of both build()s: Self is const MdpBuilder& (copy) or MdpBuilder (move).
+  template <typename Self>
+  static FiniteMdp build_from(Self&& self);
 };
 
 }  // namespace rl::mdp

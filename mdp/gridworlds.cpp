@@ -1,6 +1,7 @@
 #include "mdp/gridworlds.hpp"
 
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -236,7 +237,7 @@ FiniteMdp open_gridworld(int n) {
     }
   }
   builder.set_terminal(goal).set_start(0).set_grid(std::move(layout));
-  return builder.build();
+  return std::move(builder).build();  // moves the names and the grid into the model
 }
 
 }  // namespace rl::mdp

@@ -25,7 +25,7 @@ mdp::FiniteMdp with_start_distribution(const mdp::FiniteMdp& mdp, std::vector<do
   b.set_gamma(mdp.gamma());
   if (mdp.grid()) b.set_grid(*mdp.grid());
   b.set_start_distribution(std::move(d0));
-  return b.build();
+  return std::move(b).build();
 }
 
 mdp::FiniteMdp exploring_starts_model(const mdp::FiniteMdp& mdp) {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -221,6 +222,83 @@ FiniteMdp layout_model() {
   b.add_transition(1, 1, 0.5, 2, 3.0);
   b.set_terminal(3).set_state_name(3, "goal").set_action_name(2, "jump").set_gamma(0.9);
   return b.build();
+}
+
+// The builder of layout_model() with a 2 × 2 grid, for comparing the two build()s.
+MdpBuilder layout_builder() {
+  MdpBuilder b(4, 3);
+  b.set_name("layout");
+  b.add_transition(2, 0, 0.1, 3, 10.0);
+  b.add_transition(0, 2, 0.25, 1, 4.0);
+  b.add_transition(1, 1, 0.5, 2, 1.0);
+  b.add_transition(0, 0, 1.0, 0, -1.0);
+  b.add_transition(0, 2, 0.75, 2, 0.0);
+  b.add_transition(2, 0, 0.9, 0, -2.0);
+  b.add_transition(1, 1, 0.5, 2, 3.0);
+  b.set_terminal(3).set_state_name(3, "goal").set_action_name(2, "jump").set_gamma(0.9);
+  GridLayout grid(2, 2);
+  for (int c = 0; c < 4; ++c) grid.cell_state[static_cast<std::size_t>(c)] = c;
+  grid.cell_label[3] = "G";
+  b.set_grid(std::move(grid));
+  return b;
+}
+
+void expect_same_model(const FiniteMdp& a, const FiniteMdp& b) {
+  EXPECT_EQ(a.name(), b.name());
+  ASSERT_EQ(a.num_states(), b.num_states());
+  ASSERT_EQ(a.num_actions(), b.num_actions());
+  ASSERT_EQ(a.num_pairs(), b.num_pairs());
+  ASSERT_EQ(a.num_outcomes(), b.num_outcomes());
+  EXPECT_EQ(a.gamma(), b.gamma());
+  EXPECT_EQ(a.start_distribution(), b.start_distribution());
+  for (State s = 0; s < a.num_states(); ++s) {
+    EXPECT_EQ(a.state_name(s), b.state_name(s));
+    EXPECT_EQ(a.is_terminal(s), b.is_terminal(s));
+    EXPECT_EQ(a.pair_begin(s), b.pair_begin(s));
+  }
+  for (Action x = 0; x < a.num_actions(); ++x) EXPECT_EQ(a.action_name(x), b.action_name(x));
+  for (int k = 0; k < a.num_pairs(); ++k) {
+    EXPECT_EQ(a.pair_action(k), b.pair_action(k));
+    EXPECT_EQ(a.pair_reward(k), b.pair_reward(k));
+    ASSERT_EQ(a.pair_outcomes(k).size(), b.pair_outcomes(k).size());
+    for (std::size_t i = 0; i < a.pair_outcomes(k).size(); ++i) {
+      const Outcome& x = a.pair_outcomes(k)[i];
+      const Outcome& y = b.pair_outcomes(k)[i];
+      EXPECT_TRUE(x.prob == y.prob && x.next == y.next && x.reward == y.reward &&
+                  x.terminal == y.terminal);
+    }
+  }
+  ASSERT_EQ(a.grid().has_value(), b.grid().has_value());
+  if (a.grid()) {
+    EXPECT_EQ(a.grid()->cell_state, b.grid()->cell_state);
+    EXPECT_EQ(a.grid()->state_cell, b.grid()->state_cell);
+    EXPECT_EQ(a.grid()->cell_label, b.grid()->cell_label);
+  }
+}
+
+TEST(MdpBuilder, MovingBuildGivesTheSameModel) {
+  MdpBuilder b = layout_builder();
+  const FiniteMdp copied = b.build();
+  expect_same_model(copied, b.build());  // building a copy leaves the builder as it was
+  const FiniteMdp moved = std::move(b).build();
+  expect_same_model(copied, moved);
+  // And it is the model of CsrLayout: pairs (0,0) (0,2) (1,1) (2,0), r(0,2) = 0.25·4 + 0.75·0.
+  EXPECT_EQ(moved.pair_action(1), 2);
+  EXPECT_DOUBLE_EQ(moved.pair_reward(1), 1.0);
+  EXPECT_EQ(moved.state_name(3), "goal");
+  EXPECT_EQ(moved.action_name(2), "jump");
+  EXPECT_EQ(moved.grid()->state_cell, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(moved.grid()->cell_label[3], "G");
+  // A temporary builder builds through the moving overload too.
+  expect_same_model(copied, layout_builder().build());
+}
+
+TEST(MdpBuilder, MovingBuildNamesTheOffendingPair) {
+  MdpBuilder b = valid_builder();
+  b.set_state_name(0, "home").add_transition(0, 1, 0.5, 1, 0.0);
+  expect_invalid_model([&] { (void)std::move(b).build(); },
+                       "state 0 (home), action 1 (right): probabilities sum to 0.5, expected 1 "
+                       "(within 1e-9)");
 }
 
 TEST(FiniteMdp, CsrLayout) {
