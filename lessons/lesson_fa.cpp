@@ -77,8 +77,8 @@ std::vector<ControlStepExample> control_step_examples() {
              fmt::format("theta'' = (g sin theta - cos theta temp) / (l (4/3 - m cos^2 theta / "
                          "(M + m)))"),
              fmt::format("        = ({} sin {} - cos {} * {}) / ({} (4/3 - {} cos^2 {} / {})) = {}",
-                         o.gravity, g6(s[2]), g6(s[2]), g6(temp), o.length, o.masspole,
-                         g6(s[2]), total, g6(theta_acc)),
+                         o.gravity, g6(s[2]), g6(s[2]), g6(temp), o.length, o.masspole, g6(s[2]),
+                         total, g6(theta_acc)),
              fmt::format("x'' = temp - m l theta'' cos theta / (M + m) = {}", g6(x_acc)),
              fmt::format("x <- x + tau x_dot = {};  x_dot <- x_dot + tau x'' = {} + {} * {} = {}",
                          g6(n[0]), g6(s[1]), o.tau, g6(x_acc), g6(n[1])),
@@ -221,8 +221,8 @@ struct Settings {
   int tilings = 8;
   int tiles = 8;
   std::string offsets = "asymmetric";
-  std::string tile_range = "book";  // book: positions [-1.2, 0.5] as Example 10.1; full: [-1.2, 0.6]
-  int time_limit = 0;  // 0: none (the book's); 200 is MountainCar-v0
+  std::string tile_range = "book";  // book: x in [-1.2, 0.5] as Example 10.1; full: [-1.2, 0.6]
+  int time_limit = 0;               // 0: none (the book's); 200 is MountainCar-v0
   std::string snapshots = "1,12,104,1000,9000";
   int threads = 2;
 };
@@ -256,8 +256,8 @@ SemiGradientSarsa make_agent(const Settings& s, double alpha) {
 std::string tile_range_text(const Settings& s) {
   const rl::lessons::TileRange r = rl::lessons::mountain_car_tile_range(s.tile_range);
   const double span = r.position_high - r.position_low;
-  return fmt::format("position tiles {}/{} = {:.4g} wide over [{}, {}], {}", number(span),
-                     s.tiles, span / s.tiles, number(r.position_low), number(r.position_high),
+  return fmt::format("position tiles {}/{} = {:.4g} wide over [{}, {}], {}", number(span), s.tiles,
+                     span / s.tiles, number(r.position_low), number(r.position_high),
                      s.tile_range == "book" ? "the book's 8x/(0.5+1.2) (or --tile-range full)"
                                             : "the full range (or --tile-range book)");
 }

@@ -106,18 +106,15 @@ void print_catalogue(rl::cli::Output& out, const std::vector<rl::lessons::Catalo
   for (const rl::lessons::CatalogueRow& row : rows) {
     if (!row.built) {
       const std::string skipped = "-";
-      table.add_row(row.name,
-                    {skipped, skipped, skipped, skipped, skipped, row.description});
+      table.add_row(row.name, {skipped, skipped, skipped, skipped, skipped, row.description});
       continue;
     }
-    table.add_row(row.name,
-                  {static_cast<double>(row.states), static_cast<double>(row.reachable),
-                   static_cast<double>(row.actions), static_cast<double>(row.outcomes), row.gamma,
-                   row.description});
+    table.add_row(row.name, {static_cast<double>(row.states), static_cast<double>(row.reachable),
+                             static_cast<double>(row.actions), static_cast<double>(row.outcomes),
+                             row.gamma, row.description});
   }
   out.table(table);
-  out.line(
-      "  reached: the states reachable from the start distribution, breadth first over every");
+  out.line("  reached: the states reachable from the start distribution, breadth first over every");
   out.line(
       "  transition with p > 0 (terminal states are reached but not left). The rest are numbered");
   out.line(

@@ -254,8 +254,7 @@ void complexity_ladder(rl::cli::Output& out, const rl::lessons::GameTreeSize& ti
   table.columns = {"state space (log10)", "game tree (log10)", "counted / source"};
   table.precision = {1, 1};
   table.add_row("tic-tac-toe",
-                {std::log10(static_cast<double>(positions)),
-                 std::log10(static_cast<double>(games)),
+                {std::log10(static_cast<double>(positions)), std::log10(static_cast<double>(games)),
                  fmt::format("{} positions, {} games, counted", positions, games)});
   table.add_row("Connect Four 7x6", {12.6, 21.0, "Tromp (4.5e12 positions); Allis 1994"});
   table.add_row("chess", {43.0, 123.0, "the lecture"});
@@ -267,8 +266,7 @@ void complexity_ladder(rl::cli::Output& out, const rl::lessons::GameTreeSize& ti
   out.print(rl::text::render_bar_chart(
       {"tic-tac-toe", "seconds in a century", "age of universe (s)", "Connect Four 7x6",
        "atoms in the universe", "chess", "Go 19x19"},
-      {std::log10(static_cast<double>(games)), 9, 17, 21, 80, 123, 360}, bars,
-      out.style()));
+      {std::log10(static_cast<double>(games)), 9, 17, 21, 80, 123, 360}, bars, out.style()));
   out.line();
   out.line(
       "  A tree walk handles tic-tac-toe in milliseconds; chess and Go need search that looks");
@@ -281,8 +279,8 @@ void print_tree_table(rl::cli::Output& out, const rl::lessons::GameTreeSize& siz
   rl::text::Table table;
   table.title = fmt::format("{}: the game tree by ply", size.game);
   table.row_label_header = "ply";
-  table.columns = {"nodes (paths)", "positions", "games ending", first + " wins", second + " wins",
-                   "draws"};
+  table.columns = {"nodes (paths)", "positions",      "games ending",
+                   first + " wins", second + " wins", "draws"};
   table.precision = {0, 0, 0, 0, 0, 0};
   for (const rl::lessons::PlyCount& p : size.plies) {
     table.add_row(std::to_string(p.ply),
@@ -315,9 +313,10 @@ void print_game_tree_sizes(rl::cli::Output& out, const rl::lessons::GameTreeSize
   out.line("  ply 5, X's third mark.");
   out.line();
   print_tree_table(out, c4, "red", "yellow");
-  out.line(fmt::format("  The first {} plies only (the whole tree has about 10^21 nodes). Until a "
-                       "column fills,",
-                       c4.max_ply));
+  out.line(
+      fmt::format("  The first {} plies only (the whole tree has about 10^21 nodes). Until a "
+                  "column fills,",
+                  c4.max_ply));
   out.line("  every ply has 7 moves, so the paths grow as 7^d; the positions grow more slowly,");
   out.line("  because different move orders stack the same board. No game ends before ply 7,");
   out.line("  when red has four stones.");
@@ -464,8 +463,7 @@ int run_minimax(int argc, char** argv) {
   if (settings.play) return run_play(settings, out);
   if (out.quick()) settings.depth = std::min(settings.depth, 2);
   const rl::lessons::GameTreeSize tic_tac_toe_tree = rl::lessons::tic_tac_toe_tree_size();
-  const rl::lessons::GameTreeSize connect_four_tree =
-      rl::lessons::connect_four_tree_size(7);
+  const rl::lessons::GameTreeSize connect_four_tree = rl::lessons::connect_four_tree_size(7);
 
   solve_tic_tac_toe(out);
   out.pause("tic-tac-toe solved");

@@ -19,16 +19,16 @@ struct PlyCount {
 
 struct GameTreeSize {
   std::string game;
-  int max_ply = 0;             // counted to this ply (the whole game when complete)
-  bool complete = false;       // every game ends within max_ply
-  std::vector<PlyCount> plies; // plies[d] for d = 0 (the empty board) .. max_ply
-  long long total_nodes = 0;   // the sum over plies, the root included
+  int max_ply = 0;              // counted to this ply (the whole game when complete)
+  bool complete = false;        // every game ends within max_ply
+  std::vector<PlyCount> plies;  // plies[d] for d = 0 (the empty board) .. max_ply
+  long long total_nodes = 0;    // the sum over plies, the root included
   long long total_positions = 0;
   long long total_games = 0;
   long long first_wins = 0;
   long long second_wins = 0;
   long long draws = 0;
-  double seconds = 0.0;        // wall time of the enumeration
+  double seconds = 0.0;  // wall time of the enumeration
 };
 
 // Tic-tac-toe, the whole tree (9 plies).

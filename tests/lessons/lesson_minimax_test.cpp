@@ -26,8 +26,7 @@ TEST(GameTreeSize, TicTacToeMatchesThePublishedCounts) {
   EXPECT_EQ(t.total_positions, 5'478);
 
   // Ply by ply (nodes: games stop when they are won; positions: legal boards with d marks).
-  const std::vector<long long> nodes = {1,     9,     72,     504,    3024,
-                                        15120, 54720, 148176, 200448, 127872};
+  const std::vector<long long> nodes = {1, 9, 72, 504, 3024, 15120, 54720, 148176, 200448, 127872};
   const std::vector<long long> positions = {1, 9, 72, 252, 756, 1260, 1520, 1140, 390, 78};
   const std::vector<long long> x_wins = {0, 0, 0, 0, 0, 1440, 0, 47952, 0, 81792};
   const std::vector<long long> o_wins = {0, 0, 0, 0, 0, 0, 5328, 0, 72576, 0};
