@@ -217,12 +217,252 @@ int inner_width(int widest_content, int requested) {
   return std::max(widest_content + 2, requested);
 }
 
+// Whether a drawing of `cols` cells `width` wide and `rows` cells of `lines` lines (plus the
+// title line) exceeds the limits.
+bool too_large(const GridShape& shape, int width, int lines, bool titled,
+               const GridLimits& limits) {
+  if (cell_count(shape) == 0) return false;
+  const long long drawn_width = static_cast<long long>(shape.cols) * (width + 1) + 1;
+  const long long drawn_height = static_cast<long long>(shape.rows) * (lines + 1) + 1 + titled;
+  return (limits.max_width > 0 && drawn_width > limits.max_width) ||
+         (limits.max_height > 0 && drawn_height > limits.max_height);
+}
+
+// --- summaries of large grids -------------------------------------------------------------------
+
+// How a summary down-samples: blocks of block_rows × block_cols cells, view_rows × view_cols of
+// them. A character is about twice as tall as wide, so blocks are about twice as many rows as
+// columns, and the view stays within 40 lines.
+struct Blocks {
+  int block_rows = 1;
+  int block_cols = 1;
+  int view_rows = 0;
+  int view_cols = 0;
+};
+
+int ceil_div(int a, int b) {
+  return (a + b - 1) / b;
+}
+
+Blocks blocks_for(const GridShape& shape, const GridLimits& limits) {
+  const int width = limits.max_width > 0 ? limits.max_width : 100;
+  const int height = limits.max_height > 0 ? limits.max_height : 100;
+  const int view_width = std::max(1, width - 4);                    // indent and border
+  const int view_height = std::clamp(height - 6, 1, 40);            // the lines above and the box
+  Blocks b;
+  b.block_cols = std::max(1, ceil_div(shape.cols, view_width));
+  b.block_rows = std::max({1, ceil_div(shape.rows, view_height), 2 * b.block_cols});
+  b.block_rows = std::min(b.block_rows, std::max(1, shape.rows));
+  b.view_rows = ceil_div(shape.rows, b.block_rows);
+  b.view_cols = ceil_div(shape.cols, b.block_cols);
+  return b;
+}
+
+// The cells of block (br, bc), visited by f(cell).
+template <typename F>
+void for_each_cell_of_block(const GridShape& shape, const Blocks& b, int br, int bc, F&& f) {
+  const int row_end = std::min(shape.rows, (br + 1) * b.block_rows);
+  const int col_end = std::min(shape.cols, (bc + 1) * b.block_cols);
+  for (int r = br * b.block_rows; r < row_end; ++r) {
+    for (int c = bc * b.block_cols; c < col_end; ++c) f(r * shape.cols + c);
+  }
+}
+
+std::string times(const Style& style) {
+  return style.unicode ? " × " : " x ";
+}
+
+// "v*: 1000 × 1000 grid, too large to draw in 100 columns and 200 lines: a summary"
+std::string summary_heading(const GridShape& shape, const std::string& title,
+                            const GridLimits& limits, const Style& style) {
+  std::string room;
+  if (limits.max_width > 0) room = fmt::format("{} columns", limits.max_width);
+  if (limits.max_height > 0) {
+    room += fmt::format("{}{} lines", room.empty() ? "" : " and ", limits.max_height);
+  }
+  const std::string head = fmt::format("{}{}{} grid, too large to draw in {}: a summary",
+                                       shape.rows, times(style), shape.cols, room);
+  return paint(title.empty() ? head : styled_text(title, style) + ": " + head, "1", style);
+}
+
+// The boxed view: `chars[row][col]` is one character (already painted).
+std::vector<std::string> boxed_view(const std::vector<std::vector<std::string>>& chars,
+                                    int view_cols, const Style& style) {
+  const BoxGlyphs& g = box_glyphs(style);
+  std::vector<std::string> lines;
+  lines.push_back("  " + std::string(g.top[0]) + repeat(g.horizontal, view_cols) + g.top[2]);
+  for (const std::vector<std::string>& row : chars) {
+    std::string line = "  " + std::string(g.vertical);
+    for (const std::string& ch : row) line += ch;
+    lines.push_back(line + g.vertical);
+  }
+  lines.push_back("  " + std::string(g.bottom[0]) + repeat(g.horizontal, view_cols) +
+                  g.bottom[2]);
+  return lines;
+}
+
+std::string cell_position(const GridShape& shape, int cell) {
+  return fmt::format("({},{})", cell / shape.cols, cell % shape.cols);
+}
+
 }  // namespace
+
+bool grid_may_fit(const GridShape& shape, const GridLimits& limits, int lines_per_cell) {
+  if (shape.rows <= 0 || shape.cols <= 0) return true;
+  const long long least_width = 3LL * shape.cols + 1;
+  const long long least_height = static_cast<long long>(lines_per_cell + 1) * shape.rows + 1;
+  return (limits.max_width <= 0 || least_width <= limits.max_width) &&
+         (limits.max_height <= 0 || least_height <= limits.max_height);
+}
+
+std::string render_value_summary(const GridShape& shape, const std::vector<double>& values,
+                                 const std::string& title, const GridLimits& limits,
+                                 const Style& style) {
+  check_shape(shape);
+  check_size("values", values.size(), shape, true);
+  std::vector<std::string> lines = {summary_heading(shape, title, limits, style)};
+  const int n = cell_count(shape);
+  int walls = 0;
+  int terminals = 0;
+  int lowest = -1;
+  int highest = -1;
+  for (int cell = 0; cell < n; ++cell) {
+    const CellKind kind = kind_of(shape, cell);
+    walls += kind == CellKind::Wall;
+    terminals += kind == CellKind::Terminal;
+    const double v = value_at(values, cell);
+    if (kind == CellKind::Wall || !std::isfinite(v)) continue;
+    if (lowest < 0 || v < value_at(values, lowest)) lowest = cell;
+    if (highest < 0 || v > value_at(values, highest)) highest = cell;
+  }
+  const std::string counts = fmt::format("{} walls, {} terminals", walls, terminals);
+  if (lowest < 0) {
+    lines.push_back("  no finite values; " + counts);
+    return join_lines(lines);
+  }
+  const double low = value_at(values, lowest);
+  const double high = value_at(values, highest);
+  lines.push_back(fmt::format("  values from {} at {} to {} at {}; {}", format_number(low, 2),
+                              cell_position(shape, lowest), format_number(high, 2),
+                              cell_position(shape, highest), counts));
+  const Blocks b = blocks_for(shape, limits);
+  lines.push_back(fmt::format(
+      "  heat view, a digit per block of {}{}{} cells: its mean, 0 (lowest tenth) to 9 (highest)",
+      b.block_rows, times(style), b.block_cols));
+  std::vector<std::vector<std::string>> chars(static_cast<std::size_t>(b.view_rows));
+  for (int br = 0; br < b.view_rows; ++br) {
+    for (int bc = 0; bc < b.view_cols; ++bc) {
+      double sum = 0.0;
+      int finite = 0;
+      bool only_walls = true;
+      for_each_cell_of_block(shape, b, br, bc, [&](int cell) {
+        if (kind_of(shape, cell) == CellKind::Wall) return;
+        only_walls = false;
+        const double v = value_at(values, cell);
+        if (std::isfinite(v)) {
+          sum += v;
+          ++finite;
+        }
+      });
+      std::string ch;
+      if (only_walls) {
+        ch = "#";
+      } else if (finite == 0) {
+        ch = ".";
+      } else {
+        const double mean = sum / finite;
+        const double t = high > low ? (mean - low) / (high - low) : 0.5;
+        const int digit = std::clamp(static_cast<int>(std::floor(t * 10.0)), 0, 9);
+        ch = paint(std::to_string(digit), heat_sgr(mean, low, high), style);
+      }
+      chars[static_cast<std::size_t>(br)].push_back(std::move(ch));
+    }
+  }
+  for (std::string& line : boxed_view(chars, b.view_cols, style)) lines.push_back(std::move(line));
+  return join_lines(lines);
+}
+
+std::string render_policy_summary(const GridShape& shape, const std::vector<std::uint16_t>& arrows,
+                                  const std::string& title, const GridLimits& limits,
+                                  const Style& style) {
+  check_shape(shape);
+  check_size("arrows", arrows.size(), shape, true);
+  std::vector<std::string> lines = {summary_heading(shape, title, limits, style)};
+  const int n = cell_count(shape);
+  constexpr int kBits = 9;
+  long long per_direction[kBits] = {};
+  int ties = 0;
+  auto has_arrows = [&](int cell) {
+    const CellKind kind = kind_of(shape, cell);
+    return !arrows.empty() && kind != CellKind::Wall && kind != CellKind::Terminal;
+  };
+  for (int cell = 0; cell < n; ++cell) {
+    if (!has_arrows(cell)) continue;
+    const std::uint16_t mask = arrows[static_cast<std::size_t>(cell)];
+    int count = 0;
+    for (int bit = 0; bit < kBits; ++bit) {
+      if (mask & (1u << bit)) {
+        ++per_direction[bit];
+        ++count;
+      }
+    }
+    ties += count > 1;
+  }
+  std::string counts;
+  for (int bit = 0; bit < kBits; ++bit) {
+    if (per_direction[bit] == 0) continue;
+    counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ",
+                          arrow_glyphs(static_cast<std::uint16_t>(1u << bit), style),
+                          per_direction[bit]);
+  }
+  lines.push_back(fmt::format("  cells per arrow: {}; {} cells with tied arrows",
+                              counts.empty() ? "none" : counts, ties));
+  const Blocks b = blocks_for(shape, limits);
+  lines.push_back(fmt::format(
+      "  view, an arrow per block of {}{}{} cells: the most common (a tie counts for each arrow)",
+      b.block_rows, times(style), b.block_cols));
+  std::vector<std::vector<std::string>> chars(static_cast<std::size_t>(b.view_rows));
+  for (int br = 0; br < b.view_rows; ++br) {
+    for (int bc = 0; bc < b.view_cols; ++bc) {
+      int count[kBits] = {};
+      bool only_walls = true;
+      bool terminal = false;
+      for_each_cell_of_block(shape, b, br, bc, [&](int cell) {
+        const CellKind kind = kind_of(shape, cell);
+        if (kind == CellKind::Wall) return;
+        only_walls = false;
+        terminal = terminal || kind == CellKind::Terminal;
+        if (!has_arrows(cell)) return;
+        for (int bit = 0; bit < kBits; ++bit) {
+          if (arrows[static_cast<std::size_t>(cell)] & (1u << bit)) ++count[bit];
+        }
+      });
+      int best = 0;
+      for (int bit = 1; bit < kBits; ++bit) {
+        if (count[bit] > count[best]) best = bit;
+      }
+      std::string ch;
+      if (count[best] > 0) {
+        ch = arrow_glyphs(static_cast<std::uint16_t>(1u << best), style);
+      } else if (terminal) {
+        ch = style.unicode ? "■" : "T";
+      } else {
+        ch = only_walls ? "#" : " ";
+      }
+      chars[static_cast<std::size_t>(br)].push_back(std::move(ch));
+    }
+  }
+  for (std::string& line : boxed_view(chars, b.view_cols, style)) lines.push_back(std::move(line));
+  return join_lines(lines);
+}
 
 std::string render_value_grid(const GridShape& shape, const std::vector<double>& values,
                               const ValueGridOptions& options, const Style& style) {
   check_shape(shape);
   check_size("values", values.size(), shape, true);
+  if (!grid_may_fit(shape, options.limits)) {
+    return render_value_summary(shape, values, options.title, options.limits, style);
+  }
   const int n = cell_count(shape);
   std::vector<CellText> texts;
   int widest = 0;
@@ -232,6 +472,9 @@ std::string render_value_grid(const GridShape& shape, const std::vector<double>&
     if (kind_of(shape, cell) != CellKind::Wall) widest = std::max(widest, text_width(texts.back()));
   }
   const int width = inner_width(widest, options.cell_width);
+  if (too_large(shape, width, 1, !options.title.empty(), options.limits)) {
+    return render_value_summary(shape, values, options.title, options.limits, style);
+  }
   const HeatScale scale = heat_scale(shape, values, options.heat && style.color);
   std::vector<std::vector<std::string>> cells;
   for (int cell = 0; cell < n; ++cell) {
@@ -247,9 +490,13 @@ std::string render_value_grid(const GridShape& shape, const std::vector<double>&
 }
 
 std::string render_policy_grid(const GridShape& shape, const std::vector<std::uint16_t>& arrows,
-                               const std::string& title, const Style& style) {
+                               const std::string& title, const Style& style,
+                               const GridLimits& limits) {
   check_shape(shape);
   check_size("arrows", arrows.size(), shape, true);
+  if (!grid_may_fit(shape, limits)) {
+    return render_policy_summary(shape, arrows, title, limits, style);
+  }
   const int n = cell_count(shape);
   std::vector<CellText> texts;
   int widest = 0;
@@ -258,6 +505,9 @@ std::string render_policy_grid(const GridShape& shape, const std::vector<std::ui
     if (kind_of(shape, cell) != CellKind::Wall) widest = std::max(widest, text_width(texts.back()));
   }
   const int width = inner_width(widest, 0);
+  if (too_large(shape, width, 1, !title.empty(), limits)) {
+    return render_policy_summary(shape, arrows, title, limits, style);
+  }
   std::vector<std::vector<std::string>> cells;
   for (int cell = 0; cell < n; ++cell) {
     if (kind_of(shape, cell) == CellKind::Wall) {
@@ -276,6 +526,9 @@ std::string render_value_policy_grid(const GridShape& shape, const std::vector<d
   check_shape(shape);
   check_size("values", values.size(), shape, true);
   check_size("arrows", arrows.size(), shape, true);
+  if (!grid_may_fit(shape, options.limits, 2)) {
+    return render_value_summary(shape, values, options.title, options.limits, style);
+  }
   const int n = cell_count(shape);
   std::vector<CellText> value_texts;
   std::vector<std::string> arrow_texts;
@@ -288,6 +541,9 @@ std::string render_value_policy_grid(const GridShape& shape, const std::vector<d
     widest = std::max({widest, text_width(value_texts.back()), display_width(arrow_texts.back())});
   }
   const int width = inner_width(widest, options.cell_width);
+  if (too_large(shape, width, 2, !options.title.empty(), options.limits)) {
+    return render_value_summary(shape, values, options.title, options.limits, style);
+  }
   const HeatScale scale = heat_scale(shape, values, options.heat && style.color);
   std::vector<std::vector<std::string>> cells;
   for (int cell = 0; cell < n; ++cell) {

@@ -33,11 +33,20 @@ enum Direction : std::uint16_t {
   kStay = 1 << 8,
 };
 
+// How large a drawing may get. A grid whose drawing would be wider than max_width columns or
+// taller than max_height lines is summarised instead of drawn cell by cell (see
+// render_value_summary and render_policy_summary). 0 means no limit.
+struct GridLimits {
+  int max_width = 100;   // terminal columns
+  int max_height = 200;  // lines
+};
+
 struct ValueGridOptions {
   std::string title;
   int precision = 2;
   bool heat = false;   // ANSI 256 background by value (only when style.color)
   int cell_width = 0;  // inner cell width; 0 (or too small for the text): chosen from the data
+  GridLimits limits{};
 };
 
 // A box-drawn grid (or +---+ in ASCII) with one value per cell. Walls are filled (█ / #),
@@ -52,7 +61,7 @@ struct ValueGridOptions {
 // `values` may be empty (the map alone). With options.heat and style.color each cell gets an
 // ANSI 256 background from dark purple (lowest finite value) to yellow (highest) and a black or
 // white foreground, whichever reads better. Sizes that do not match rows*cols throw
-// std::invalid_argument.
+// std::invalid_argument. A grid too large for options.limits comes out as render_value_summary.
 std::string render_value_grid(const GridShape& shape, const std::vector<double>& values,
                               const ValueGridOptions& options, const Style& style);
 
@@ -60,14 +69,45 @@ std::string render_value_grid(const GridShape& shape, const std::vector<double>&
 // stay in Unicode; ^ v < > and, for the diagonals, the letters q e z c (their places on a QWERTY
 // keyboard around s) in ASCII. Walls and terminals are marked as in the value grid. Ties are
 // listed in the order of the bits above ("↑→", "^v<>"); cells are wide enough for the widest.
+// A grid too large for `limits` comes out as render_policy_summary.
 std::string render_policy_grid(const GridShape& shape, const std::vector<std::uint16_t>& arrows,
-                               const std::string& title, const Style& style);
+                               const std::string& title, const Style& style,
+                               const GridLimits& limits = {});
 
 // Value and arrows in each cell: two text lines per cell, the value line as in the value grid,
-// then the arrows, centred.
+// then the arrows, centred. A grid too large for options.limits comes out as the value summary.
 std::string render_value_policy_grid(const GridShape& shape, const std::vector<double>& values,
                                      const std::vector<std::uint16_t>& arrows,
                                      const ValueGridOptions& options, const Style& style);
+
+// Whether a box drawing of `shape` can fit `limits` at all, judged from the shape alone: a cell
+// takes at least 3 columns with its border and `lines_per_cell` + 1 lines. Cheap (no cell is
+// formatted), so callers can skip drawing attempts that cannot fit.
+bool grid_may_fit(const GridShape& shape, const GridLimits& limits, int lines_per_cell = 1);
+
+// A summary of a grid too large to draw cell by cell: the title, the shape, the range of the
+// finite values (with the first cell of the lowest and of the highest), the numbers of walls and
+// terminals, and a down-sampled heat view within the limits: one character per block of cells,
+// the digit 0 … 9 of the block's mean value on the scale from the lowest to the highest value
+// (0: the lowest tenth), '#' for a block of walls only and '.' for a block without a finite
+// value; with style.color the heat palette as its background.
+//
+//   v*: 1000 × 1000 grid, too large to draw in 100 columns and 200 lines: a summary
+//     values from -1998.00 at (0,0) to 0.00 at (999,999); 0 walls, 1 terminals
+//     heat view, a digit per block of 25 × 11 cells: its mean, 0 (lowest tenth) to 9 (highest)
+//     ┌──────────…┐
+//     │0000111122…│
+std::string render_value_summary(const GridShape& shape, const std::vector<double>& values,
+                                 const std::string& title, const GridLimits& limits,
+                                 const Style& style);
+
+// The same for a policy: how many cells take each direction (a tie counts for each of its
+// arrows) and how many have ties, and a down-sampled view whose character per block is its most
+// common arrow (equal counts: the first in bit order), '#' for walls only, '■' / 'T' for
+// terminals only and ' ' for a block without arrows.
+std::string render_policy_summary(const GridShape& shape, const std::vector<std::uint16_t>& arrows,
+                                  const std::string& title, const GridLimits& limits,
+                                  const Style& style);
 
 // The ANSI SGR parameters ("48;5;B;38;5;F") of the heat palette for `value` on the scale
 // [low, high]: a background from dark purple (low) to yellow (high) and a readable foreground.

@@ -1,5 +1,6 @@
 #include "lessons/text/grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -233,6 +234,154 @@ TEST(SideBySide, GridsInARow) {
             "┌───┐   ┌────┐\n"
             "│ 1 │   │ -2 │\n"
             "└───┘   └────┘");
+}
+
+
+// --- Grids too large to draw: summaries ---------------------------------------------------------
+
+// rows × cols free cells with v(r, c) = c.
+std::vector<double> column_values(int rows, int cols) {
+  std::vector<double> v;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) v.push_back(c);
+  }
+  return v;
+}
+
+int widest_line(const std::string& text) {
+  int width = 0;
+  for (const std::string& line : split_lines(text)) width = std::max(width, display_width(line));
+  return width;
+}
+
+TEST(GridLimits, MayFitFromTheShapeAlone) {
+  // A cell needs 3 columns with its border: 33 cells make 100 columns, 34 make 103.
+  EXPECT_TRUE(grid_may_fit({.rows = 1, .cols = 33, .kinds = {}, .labels = {}}, {}));
+  EXPECT_FALSE(grid_may_fit({.rows = 1, .cols = 34, .kinds = {}, .labels = {}}, {}));
+  // One line a cell and one a border: 99 rows make 199 lines, 100 make 201.
+  EXPECT_TRUE(grid_may_fit({.rows = 99, .cols = 1, .kinds = {}, .labels = {}}, {}));
+  EXPECT_FALSE(grid_may_fit({.rows = 100, .cols = 1, .kinds = {}, .labels = {}}, {}));
+  // Two lines a cell (value and arrows): 66 rows make 199 lines, 67 make 202.
+  EXPECT_TRUE(grid_may_fit({.rows = 66, .cols = 1, .kinds = {}, .labels = {}}, {}, 2));
+  EXPECT_FALSE(grid_may_fit({.rows = 67, .cols = 1, .kinds = {}, .labels = {}}, {}, 2));
+  EXPECT_TRUE(grid_may_fit({.rows = 100, .cols = 1000, .kinds = {}, .labels = {}},
+                           {.max_width = 0, .max_height = 0}));
+}
+
+TEST(ValueSummary, AsciiGolden) {
+  // 2 × 40, v = column: too wide for boxes (at least 121 columns). Blocks of 2 × 1 cells (a
+  // character is about twice as tall as wide); the digit of column c is ⌊10 c / 39⌋.
+  const GridShape shape{.rows = 2, .cols = 40, .kinds = {}, .labels = {}};
+  const std::string expected =
+      "V: 2 x 40 grid, too large to draw in 100 columns and 200 lines: a summary\n"
+      "  values from 0.00 at (0,0) to 39.00 at (0,39); 0 walls, 0 terminals\n"
+      "  heat view, a digit per block of 2 x 1 cells: its mean, 0 (lowest tenth) to 9 (highest)\n"
+      "  +----------------------------------------+\n"
+      "  |0000111122223333444455556666777788889999|\n"
+      "  +----------------------------------------+";
+  EXPECT_EQ(render_value_summary(shape, column_values(2, 40), "V", {}, kAscii), expected);
+  // The grid renderer hands over to the summary when the boxes do not fit.
+  EXPECT_EQ(render_value_grid(shape, column_values(2, 40), {.title = "V", .precision = 2}, kAscii),
+            expected);
+  EXPECT_TRUE(all_ascii(expected));
+}
+
+TEST(ValueSummary, DrawnInFullWithoutLimits) {
+  const GridShape shape{.rows = 2, .cols = 40, .kinds = {}, .labels = {}};
+  const std::string full =
+      render_value_grid(shape, column_values(2, 40),
+                        {.title = "", .precision = 0, .limits = {.max_width = 0, .max_height = 0}},
+                        kAscii);
+  // 40 cells of " 39 " (4 columns) and 41 borders.
+  EXPECT_EQ(widest_line(full), 40 * 5 + 1);
+}
+
+TEST(ValueSummary, WidthCheckedAfterFormatting) {
+  // 20 cells fit the shape test (61 columns) but "-1000.00" makes cells 10 wide: 221 columns.
+  const GridShape shape{.rows = 1, .cols = 20, .kinds = {}, .labels = {}};
+  const std::vector<double> v(20, -1000.0);
+  const std::string grid = render_value_grid(shape, v, {.title = "V"}, kAscii);
+  EXPECT_EQ(split_lines(grid).front(),
+            "V: 1 x 20 grid, too large to draw in 100 columns and 200 lines: a summary");
+  EXPECT_LE(widest_line(grid), 100);
+}
+
+TEST(ValueSummary, WallsTerminalsAndMissingValues) {
+  // 2 × 40: columns 0-1 walls, column 39 terminal with NaN, the rest v = column.
+  GridShape shape{.rows = 2, .cols = 40, .kinds = {}, .labels = {}};
+  shape.kinds.assign(80, CellKind::Free);
+  std::vector<double> v = column_values(2, 40);
+  for (int r = 0; r < 2; ++r) {
+    shape.kinds[static_cast<std::size_t>(r * 40)] = CellKind::Wall;
+    shape.kinds[static_cast<std::size_t>(r * 40 + 1)] = CellKind::Wall;
+    shape.kinds[static_cast<std::size_t>(r * 40 + 39)] = CellKind::Terminal;
+    v[static_cast<std::size_t>(r * 40 + 39)] = kNaN;
+  }
+  const std::vector<std::string> lines =
+      split_lines(render_value_summary(shape, v, "V", {}, kAscii));
+  ASSERT_EQ(lines.size(), 6u);
+  // The range is over columns 2 … 38: digits ⌊10 (c − 2) / 36⌋, then the NaN terminal.
+  EXPECT_EQ(lines[1], "  values from 2.00 at (0,2) to 38.00 at (0,38); 4 walls, 2 terminals");
+  EXPECT_EQ(lines[4], "  |##0000111122233334445555666677788889999.|");
+}
+
+TEST(ValueSummary, AMillionCellsFitTheTerminal) {
+  // v(r, c) = −(distance to the far corner) on 1000 × 1000, as v* of the open gridworld.
+  const int n = 1000;
+  const GridShape shape{.rows = n, .cols = n, .kinds = {}, .labels = {}};
+  std::vector<double> v;
+  v.reserve(static_cast<std::size_t>(n) * n);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) v.push_back(-((n - 1 - r) + (n - 1 - c)));
+  }
+  const std::string text = render_value_grid(shape, v, {.title = "v*", .heat = true}, kUnicode);
+  const std::vector<std::string> lines = split_lines(text);
+  EXPECT_LE(widest_line(text), 100);
+  EXPECT_LE(lines.size(), 50u);
+  EXPECT_EQ(lines[0], "v*: 1000 × 1000 grid, too large to draw in 100 columns and 200 lines: a summary");
+  EXPECT_EQ(lines[1],
+            "  values from -1998.00 at (0,0) to 0.00 at (999,999); 0 walls, 0 terminals");
+  // Blocks of 25 × 11 cells (40 rows of 91 characters): the top-left block is the lowest tenth,
+  // the bottom-right block the highest.
+  EXPECT_EQ(lines[2],
+            "  heat view, a digit per block of 25 × 11 cells: its mean, 0 (lowest tenth) to 9 "
+            "(highest)");
+  EXPECT_EQ(lines.size(), 3u + 40u + 2u);
+  const std::string& top = lines[4];
+  const std::string& bottom = lines[lines.size() - 2];
+  EXPECT_EQ(display_width(top), 2 + 91 + 2);
+  EXPECT_EQ(top.substr(0, 2 + 3 + 1), "  │0");   // "│" is 3 bytes
+  EXPECT_EQ(bottom.substr(bottom.size() - 4), "9│");
+  // With colour every digit gets its heat background.
+  const std::string coloured = render_value_grid(shape, v, {.title = "v*", .heat = true}, kColour);
+  EXPECT_NE(coloured.find("\x1b[48;5;"), std::string::npos);
+}
+
+TEST(PolicySummary, AsciiGolden) {
+  // 2 × 40: columns 0-19 go right, columns 20-38 tie down and right, column 39 is terminal.
+  GridShape shape{.rows = 2, .cols = 40, .kinds = {}, .labels = {}};
+  shape.kinds.assign(80, CellKind::Free);
+  std::vector<std::uint16_t> arrows(80, kRight);
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 20; c < 39; ++c) arrows[static_cast<std::size_t>(r * 40 + c)] = kDown | kRight;
+    shape.kinds[static_cast<std::size_t>(r * 40 + 39)] = CellKind::Terminal;
+  }
+  const std::string expected =
+      "pi: 2 x 40 grid, too large to draw in 100 columns and 200 lines: a summary\n"
+      "  cells per arrow: v 38, > 78; 38 cells with tied arrows\n"
+      "  view, an arrow per block of 2 x 1 cells: the most common (a tie counts for each arrow)\n"
+      "  +----------------------------------------+\n"
+      "  |>>>>>>>>>>>>>>>>>>>>vvvvvvvvvvvvvvvvvvvT|\n"
+      "  +----------------------------------------+";
+  EXPECT_EQ(render_policy_summary(shape, arrows, "pi", {}, kAscii), expected);
+  EXPECT_EQ(render_policy_grid(shape, arrows, "pi", kAscii), expected);
+}
+
+TEST(PolicySummary, ValuePolicyGridFallsBackToTheValueSummary) {
+  const GridShape shape{.rows = 2, .cols = 40, .kinds = {}, .labels = {}};
+  const std::vector<std::uint16_t> arrows(80, kUp);
+  EXPECT_EQ(render_value_policy_grid(shape, column_values(2, 40), arrows, {.title = "V"}, kAscii),
+            render_value_summary(shape, column_values(2, 40), "V", {}, kAscii));
 }
 
 }  // namespace
