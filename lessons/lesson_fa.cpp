@@ -469,7 +469,7 @@ SemiGradientSarsa print_surfaces(rl::cli::Output& out, const Settings& s,
   }
   out.line("  (position across, velocity down from +0.07 to -0.07; darker = costlier)");
   if (s.tile_range == "book") {
-    out.line("  (the book's tiles end at the goal, x = 0.5: cells past it show the values at x = 0.5)");
+    out.line("  (the book's tiles end at the goal x = 0.5: cells past it show the values at 0.5)");
   }
   out.line();
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
