@@ -40,7 +40,7 @@ using rl::Rng;
 using rl::cli::PolicyRun;
 using rl::deep::Pendulum;
 
-constexpr double kThreshold = -200.0;  // the bar for Pendulum-v1: a test mean ≥ −200
+constexpr double kThreshold = -200.0;  // Pendulum-v1 counts as learned at a test mean ≥ −200
 
 struct Settings {
   int steps = 12000;
@@ -280,6 +280,16 @@ int run_lesson_actor_critic(int argc, char** argv) {
       "of two critics, against the overestimation a single critic (DDPG's) is prone to; on this "
       "small task all three get there (--seeds 5 shows the spread).");
 
+  if (out.writes_csv()) {  // every off-policy learner of every seed, one row each
+    std::vector<rl::text::Table> each;
+    std::vector<std::string> keys;
+    for (std::size_t k = 0; k < per_seed.size(); ++k) {
+      each.push_back(rl::cli::comparison_table("", per_seed[k], kThreshold));
+      keys.push_back(std::to_string(k + 1));
+    }
+    out.csv("Off-policy methods on Pendulum-v1, each seed",
+            rl::text::to_csv(rl::text::stack_tables("", "seed", keys, each)));
+  }
   if (seeds > 1)
     out.table(rl::cli::per_seed_table(
         fmt::format("Steps to {} for {} seeds", kThreshold, seeds), per_seed,
@@ -296,11 +306,43 @@ int run_lesson_actor_critic(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: the pendulum's angle during an episode of random torques, and the return
+// of such episodes, which the lesson's learners raise above -200 by swinging it up and holding it.
+void preview_actor_critic(rl::cli::Output& out) {
+  Pendulum env;
+  Rng rng = rl::make_rng(out.seed(), kTest);
+  const int episodes = 20;
+  double total = 0.0;
+  std::vector<double> height;  // cos θ of the first episode: 1 upright, −1 hanging down
+  for (int e = 0; e < episodes; ++e) {
+    std::span<const double> obs = env.reset(rng);
+    for (;;) {
+      if (e == 0) height.push_back(obs[0]);
+      const double torque = env.action_low(0) + (env.action_high(0) - env.action_low(0)) *
+                                                    rl::uniform01(rng);
+      const rl::deep::ControlStep st = env.step_torque(torque);
+      total += st.reward;
+      obs = st.observation;
+      if (st.terminated || st.truncated) break;
+    }
+  }
+  std::vector<double> shown;  // every 5th step, so that the line fits
+  for (std::size_t t = 0; t < height.size(); t += 5) shown.push_back(height[t]);
+  out.line(fmt::format("  height of the tip under random torques, {} steps: {}", height.size(),
+                       rl::text::sparkline(shown, out.style())));
+  out.line(fmt::format(
+      "  Random torques earn a mean return of {:.0f} per episode ({} episodes); DDPG, TD3 and SAC",
+      total / episodes, episodes));
+  out.line(fmt::format("  learn to swing the pendulum up and hold it there, above {:.0f}.",
+                       kThreshold));
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-actor-critic",
      .summary = "off-policy actor-critic on Pendulum: DDPG, TD3, SAC; on- vs off-policy",
      .figure = "Lillicrap 2016; Fujimoto 2018; Haarnoja 2018; thesis 3.6",
      .run = run_lesson_actor_critic,
-     .order = 58}};
+     .order = 58,
+     .preview = preview_actor_critic}};
 
 }  // namespace

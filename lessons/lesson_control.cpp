@@ -21,6 +21,7 @@
 
 #include <fmt/core.h>
 
+#include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
@@ -207,8 +208,9 @@ Path greedy_path(const FiniteMdp& mdp, const ActionValues& q, std::uint64_t seed
 }
 
 // The path drawn as the arrows of the actions it takes, on an otherwise empty grid.
+// With --csv, also written as <title>.csv (the path's states with the action taken).
 std::string render_path(const FiniteMdp& mdp, const Path& path, const std::string& title,
-                        const rl::cli::Output& out) {
+                        rl::cli::Output& out) {
   const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
   std::vector<std::uint16_t> arrows(static_cast<std::size_t>(shape.rows * shape.cols), 0);
   const auto& layout = *mdp.grid();
@@ -219,7 +221,7 @@ std::string render_path(const FiniteMdp& mdp, const Path& path, const std::strin
           rl::cli::direction_of(mdp.action_name(path.actions[i]));
     }
   }
-  return rl::text::render_policy_grid(shape, arrows, title, out.style());
+  return out.policy_grid_block(shape, arrows, title, rl::cli::policy_cells(mdp, arrows));
 }
 
 std::string path_summary(const Path& path, int max_steps) {
@@ -281,12 +283,14 @@ void print_q(rl::cli::Output& out, const FiniteMdp& mdp, const ActionValues& q,
   const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
   const rl::mdp::Values v = state_values(mdp, q);
   const int precision = v.cwiseAbs().maxCoeff() >= 10.0 ? 0 : 1;
+  const std::vector<std::uint16_t> arrows = learned_arrows(mdp, q);
+  out.grid_csv("greedy w.r.t. Q, " + what, rl::cli::policy_cells(mdp, arrows));
   print_blocks(
-      out, {rl::text::render_value_grid(shape, rl::cli::values_on_grid(mdp, v),
-                                        {.title = "max_a Q(s,a), " + what, .precision = precision},
-                                        out.style()),
-            rl::text::render_policy_grid(shape, learned_arrows(mdp, q),
-                                         "greedy w.r.t. Q (blank: all tie)", out.style())});
+      out, {out.value_grid_block(shape, rl::cli::values_on_grid(mdp, v),
+                                 {.title = "max_a Q(s,a), " + what, .precision = precision},
+                                 rl::cli::value_cells(mdp, v)),
+            rl::text::render_policy_grid(shape, arrows, "greedy w.r.t. Q (blank: all tie)",
+                                         out.style())});
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -384,6 +388,7 @@ void print_windy(rl::cli::Output& out, const Settings& s) {
 struct CliffRun {
   std::vector<double> rewards;  // sum of rewards of each episode
   Path greedy;                  // the greedy path of the final Q
+  ActionValues q;               // the final Q
 };
 
 constexpr int kMaxCliffPath = 200;
@@ -400,6 +405,7 @@ CliffRun cliff_run(const FiniteMdp& mdp, Options options, int episodes, std::uin
     result.rewards.push_back(rl::tabular::run_episode(env, agent, rng).total_reward);
   }
   result.greedy = greedy_path(mdp, agent.q(), 1, kMaxCliffPath);
+  result.q = agent.q();
   return result;
 }
 
@@ -447,6 +453,12 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
        }}};
 
   std::vector<rl::text::Series> series;
+  std::vector<rl::text::Series> unsmoothed;  // for the CSV
+  // One row per run for the CSV: each run's rewards and its final greedy path.
+  rl::text::Table per_run;
+  per_run.title = "Figure 6.4: each run";
+  per_run.columns = {"method", "run", "mean sum of rewards", "mean of the last 100",
+                     "greedy path reaches G", "greedy path steps", "greedy path return"};
   rl::text::Table table;
   table.title = "Sum of rewards per episode (mean over runs)";
   table.row_label_header = "method";
@@ -464,7 +476,16 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
     for (const CliffRun& r : results) rewards.push_back(r.rewards);
     const std::vector<double> mean = mean_of(rewards);
     series.push_back({.name = m.name, .y = smooth(mean, 10), .x = {}});
+    unsmoothed.push_back({.name = m.name, .y = mean, .x = {}});
     const std::size_t n = mean.size();
+    for (std::size_t r = 0; r < results.size(); ++r) {
+      const std::vector<double>& y = results[r].rewards;
+      const Path& g = results[r].greedy;
+      per_run.add_row({m.name, static_cast<double>(r + 1), mean_of_range(y, 0, y.size()),
+                       mean_of_range(y, y.size() - std::min<std::size_t>(100, y.size()), y.size()),
+                       std::string(g.reached_terminal ? "yes" : "no"),
+                       static_cast<double>(g.states.size()), g.total_reward});
+    }
     int reached = 0;
     std::map<std::vector<State>, int> count_of_path;
     const Path* common = nullptr;
@@ -489,8 +510,10 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
                      .width = 96,
                      .height = 14,
                      .y_min = -100.0,
-                     .y_max = 0.0});
+                     .y_max = 0.0},
+            unsmoothed);
   out.table(table);
+  out.csv(per_run.title, rl::text::to_csv(per_run));
   print_blocks(out, {render_path(mdp, paths[0], "SARSA's most common greedy path", out),
                      render_path(mdp, paths[1], "Q-learning's most common greedy path", out)});
   out.notice(
@@ -735,13 +758,27 @@ void print_map(rl::cli::Output& out, const Settings& s, const rl::mdp::Gridworld
              .x_label = "episodes",
              .y_label = "",
              .width = 96,
-             .height = 12});
+             .height = 12},
+            {{.name = "steps per episode", .y = mean_of(steps), .x = {}}});
   out.chart({{.name = "sum of rewards", .y = smooth(mean_of(rewards), 10), .x = {}}},
             {.title = "Sum of rewards per episode (mean over runs, smoothed over 10 episodes)",
              .x_label = "episodes",
              .y_label = "",
              .width = 96,
-             .height = 12});
+             .height = 12},
+            {{.name = "sum of rewards", .y = mean_of(rewards), .x = {}}});
+  if (out.writes_csv()) {
+    rl::text::Table per_run;  // one row per run, for the CSV
+    per_run.title = "Each run";
+    per_run.columns = {"run", "mean steps per episode", "mean sum of rewards",
+                       "episodes stopped at the step limit"};
+    for (std::size_t r = 0; r < steps.size(); ++r) {
+      per_run.add_row({static_cast<double>(r + 1), mean_of_range(steps[r], 0, steps[r].size()),
+                       mean_of_range(rewards[r], 0, rewards[r].size()),
+                       static_cast<double>(r == 0 ? first.truncated : others[r - 1].truncated)});
+    }
+    out.csv(per_run.title, rl::text::to_csv(per_run));
+  }
   print_q(out, mdp, first.q, fmt::format("run 1 after {} episodes", episodes));
   const int max_path = std::max(100, 4 * mdp.num_states());
   const Path path = greedy_path(mdp, first.q, rl::derive_seed(stream, 1u << 20), max_path);
@@ -805,11 +842,67 @@ int run_lesson_control(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: Example 6.6's two paths on cliff walking, greedy with respect to the mean Q
+// of 10 runs of 500 episodes: SARSA learns the safe path away from the edge, Q-learning the
+// optimal one along it.
+void preview_control(rl::cli::Output& out) {
+  const FiniteMdp mdp = rl::mdp::cliff_walking();
+  const std::uint64_t base = rl::derive_seed(out.seed(), kCliff);
+  const int runs = 10;
+  ActionValues sarsa_q = ActionValues::Zero(mdp.num_states(), mdp.num_actions());
+  ActionValues q_q = sarsa_q;
+  for (int r = 0; r < runs; ++r) {
+    sarsa_q += cliff_run<rl::tabular::Sarsa>(
+                   mdp, rl::tabular::SarsaOptions{.alpha = 0.5, .gamma = 1.0, .epsilon = 0.1},
+                   500, rl::derive_seed(base, 0), r)
+                   .q / runs;
+    q_q += cliff_run<rl::tabular::QLearning>(
+               mdp, rl::tabular::QLearningOptions{.alpha = 0.5, .gamma = 1.0, .epsilon = 0.1}, 500,
+               rl::derive_seed(base, 1), r)
+               .q / runs;
+  }
+  const Path sarsa_path = greedy_path(mdp, sarsa_q, 1, kMaxCliffPath);
+  const Path q_path = greedy_path(mdp, q_q, 1, kMaxCliffPath);
+  // Compact: one character a cell (the full lesson draws the boxed grids).
+  auto picture = [&](const Path& path, const std::string& title) {
+    const auto& layout = *mdp.grid();
+    std::vector<std::string> cells(static_cast<std::size_t>(layout.rows * layout.cols), ".");
+    for (int cell = 0; cell < layout.rows * layout.cols; ++cell) {
+      const std::string& label = layout.cell_label[static_cast<std::size_t>(cell)];
+      if (!label.empty()) cells[static_cast<std::size_t>(cell)] = label.substr(0, 1);
+    }
+    for (std::size_t i = 0; i < path.states.size(); ++i) {
+      const int cell = layout.state_cell[static_cast<std::size_t>(path.states[i])];
+      const std::uint16_t d = rl::cli::direction_of(mdp.action_name(path.actions[i]));
+      if (cell >= 0 && i > 0) {
+        cells[static_cast<std::size_t>(cell)] = d == rl::text::kUp     ? out.glyph("↑", "^")
+                                                : d == rl::text::kDown ? out.glyph("↓", "v")
+                                                : d == rl::text::kLeft ? out.glyph("←", "<")
+                                                                       : out.glyph("→", ">");
+      }
+    }
+    std::string text = title + "\n";
+    for (int r = 0; r < layout.rows; ++r) {
+      text += "  ";
+      for (int c = 0; c < layout.cols; ++c) {
+        text += cells[static_cast<std::size_t>(r * layout.cols + c)] + " ";
+      }
+      text += "\n";
+    }
+    return text + "  " + path_summary(path, kMaxCliffPath);
+  };
+  out.line(rl::text::side_by_side(
+      {picture(sarsa_path, "SARSA learns the safe path (mean Q of 10 runs)"),
+       picture(q_path, "Q-learning the optimal one, along the cliff")},
+      6));
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-control",
      .summary = "TD control: SARSA, Q-learning, Expected SARSA, Double Q, on any map",
      .figure = "S&B Fig 6.3, 6.4, 6.5",
      .run = run_lesson_control,
-     .order = 40}};
+     .order = 40,
+     .preview = preview_control}};
 
 }  // namespace

@@ -15,18 +15,21 @@
 #include <cstdlib>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <fmt/core.h>
 
+#include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/csv.hpp"
 #include "lessons/text/grid.hpp"
+#include "lessons/text/progress.hpp"
 #include "lessons/text/table.hpp"
 #include "mdp/catalogue.hpp"
 #include "mdp/gambler.hpp"
@@ -63,10 +66,28 @@ struct Settings {
   std::string state;
   double gamma = std::numeric_limits<double>::quiet_NaN();  // NaN: the problem's own γ
   double theta = 1e-4;
+  double budget = 2e8;  // --budget: state-action backups a method may spend
 };
 
 // The tight θ of the final v*/π* pictures (the book's "small positive number").
 constexpr double kTightTheta = 1e-10;
+
+// The sweeps of --budget on this model: budget / (state-action pairs), at least 1.
+int budget_sweeps(double budget, const FiniteMdp& mdp) {
+  const double sweeps = std::floor(budget / static_cast<double>(mdp.num_pairs()));
+  return static_cast<int>(std::clamp(sweeps, 1.0, 1e9));
+}
+
+// Above this many states the lesson skips the exact (sparse LU) solves: their fill-in grows
+// faster than the model.
+constexpr int kExactSolveLimit = 250'000;
+
+// A progress bar on stderr for the sweeps of one method on a large model (TTY only).
+std::unique_ptr<rl::text::ProgressBar> sweep_bar(const rl::cli::Output& out, const FiniteMdp& mdp,
+                                                 const std::string& label, int sweeps) {
+  if (mdp.num_pairs() < 100'000 || out.quick()) return nullptr;
+  return std::make_unique<rl::text::ProgressBar>(label, sweeps, true, out.style().unicode);
+}
 
 struct Context {
   rl::cli::Output& out;
@@ -161,30 +182,43 @@ std::string grid_as_table(const FiniteMdp& mdp, const std::vector<double>& cells
 }
 
 // v on the grid, with fewer decimals on wide grids (cliff walking, the windy gridworld) so that
-// it fits 100 columns, and as a table when even whole numbers do not fit.
+// it fits 100 columns, as a table when even whole numbers do not fit, and summarised (shape,
+// range, a down-sampled heat view) when the table does not fit either.
+// With --csv, v is also written as <title>.csv, one row per state drawn, at full precision.
 std::string value_grid(const FiniteMdp& mdp, const Values& v, const std::string& title,
-                       int precision, const rl::text::Style& style) {
+                       int precision, rl::cli::Output& out) {
+  const rl::text::Style& style = out.style();
+  out.grid_csv(title, rl::cli::value_cells(mdp, v));
   const std::vector<double> cells = rl::cli::values_on_grid(mdp, v);
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  // A grid that cannot fit 100 columns even with whole numbers: the renderer's summary.
+  const rl::text::GridLimits limits{.max_width = 100, .max_height = 200};
+  if (!rl::text::grid_may_fit(shape, limits)) {
+    return rl::text::render_value_summary(shape, cells, title, limits, style);
+  }
   for (int p = precision; p >= 0; --p) {
     std::string grid = rl::text::render_value_grid(
-        rl::cli::grid_shape(mdp), cells,
-        {.title = title, .precision = p, .heat = true, .cell_width = 0}, style);
+        shape, cells,
+        {.title = title, .precision = p, .heat = true, .cell_width = 0, .limits = {0, 0}}, style);
     if (block_width(grid) <= 100) return grid;
   }
   for (int p = precision; p >= 0; --p) {
     std::string table = grid_as_table(mdp, cells, title, p, style);
     if (block_width(table) <= 100) return table;
   }
-  return rl::text::styled_text(title, style) + ": too wide to draw in 100 columns\n";
+  return rl::text::render_value_summary(shape, cells, title, limits, style);
 }
 
-// The actions on the grid as arrows (ties: several), or a note when the grid is too wide.
+// The actions on the grid as arrows (ties: several), or a summary when the grid is too wide.
+// With --csv, also written as <title>.csv: π(a|s) uniform over each state's actions.
 std::string arrow_grid(const FiniteMdp& mdp, const ActionSets& actions, const std::string& title,
-                       const rl::text::Style& style) {
-  std::string grid = rl::text::render_policy_grid(
-      rl::cli::grid_shape(mdp), rl::cli::arrows_on_grid(mdp, to_lists(actions)), title, style);
-  if (block_width(grid) <= 100) return grid;
-  return rl::text::styled_text(title, style) + ": too wide to draw in 100 columns\n";
+                       rl::cli::Output& out) {
+  const rl::text::Style& style = out.style();
+  const std::vector<std::uint16_t> arrows = rl::cli::arrows_on_grid(mdp, to_lists(actions));
+  out.grid_csv(title, rl::cli::policy_cells(mdp, arrows));
+  // Too wide for 100 columns: the renderer summarises it.
+  return rl::text::render_policy_grid(rl::cli::grid_shape(mdp), arrows, title, style,
+                                      {.max_width = 100, .max_height = 200});
 }
 
 // Whether every action is a move the arrow grids can draw (up, down_left, stay, ...).
@@ -280,14 +314,17 @@ struct Solution {
 Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double theta) {
   namespace tab = rl::tabular;
   const std::string& method = c.settings.method;
+  const int budget = budget_sweeps(c.settings.budget, mdp);
+  bool budget_spent = false;
   Solution sol;
   if (method == "value-iteration" || method == "value-iteration-in-place") {
     const bool in_place = method == "value-iteration-in-place";
     tab::ValueIterationResult r = tab::value_iteration(
         mdp, {.gamma = gamma,
               .theta = theta,
-              .max_sweeps = 1'000'000,
+              .max_sweeps = budget,
               .mode = in_place ? tab::SweepMode::InPlace : tab::SweepMode::Synchronous});
+    budget_spent = r.sweeps >= budget;
     sol = {std::move(r.values), std::move(r.optimal_actions),
            fmt::format("value iteration{}: {} sweeps to max |Δ| < {:g}",
                        in_place ? " (in place)" : "", r.sweeps, theta),
@@ -298,9 +335,12 @@ Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double thet
         mdp,
         {.gamma = gamma,
          .evaluation = iterative ? tab::EvaluationMethod::Iterative : tab::EvaluationMethod::Exact,
-         .theta = std::min(theta, 1e-10)});
+         .theta = std::min(theta, 1e-10),
+         .max_sweeps = budget,
+         .max_total_sweeps = budget});
     int sweeps = 0;
     for (int s : r.sweeps_per_iteration) sweeps += s;
+    budget_spent = iterative && sweeps >= budget;
     sol = {std::move(r.values), std::move(r.optimal_actions),
            iterative ? fmt::format("policy iteration: {} improvements, {} evaluation sweeps",
                                    r.improvements, sweeps)
@@ -308,20 +348,26 @@ Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double thet
                                    r.improvements, r.iterations),
            r.converged};
   } else if (method == "modified-policy-iteration") {
-    tab::ModifiedPolicyIterationResult r =
-        tab::modified_policy_iteration(mdp, {.gamma = gamma, .sweeps = 5, .theta = theta});
+    const int rounds = std::max(1, budget / 5);
+    tab::ModifiedPolicyIterationResult r = tab::modified_policy_iteration(
+        mdp, {.gamma = gamma, .sweeps = 5, .theta = theta, .max_iterations = rounds});
+    budget_spent = r.iterations >= rounds;
     sol = {std::move(r.values), std::move(r.optimal_actions),
            fmt::format("modified policy iteration (k = 5): {} rounds, {} sweeps", r.iterations,
                        r.sweeps),
            r.converged};
   } else {
     tab::QValueIterationResult r =
-        tab::q_value_iteration(mdp, {.gamma = gamma, .theta = theta, .max_sweeps = 1'000'000});
+        tab::q_value_iteration(mdp, {.gamma = gamma, .theta = theta, .max_sweeps = budget});
+    budget_spent = r.sweeps >= budget;
     sol = {std::move(r.values), std::move(r.optimal_actions),
            fmt::format("Q-value iteration: {} sweeps to max |ΔQ| < {:g}", r.sweeps, theta),
            r.converged};
   }
-  if (!sol.converged) sol.how += " (did NOT converge)";
+  if (!sol.converged) {
+    sol.how += budget_spent ? fmt::format(" (stopped at the budget of {} sweeps, --budget)", budget)
+                            : std::string(" (did NOT converge)");
+  }
   return sol;
 }
 
@@ -329,11 +375,11 @@ Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double thet
 void print_optimal(const Context& c, const FiniteMdp& mdp, const Solution& sol, int precision) {
   if (mdp.grid() && arrows_drawable(mdp)) {
     print_blocks(c,
-                 {value_grid(mdp, sol.values, "v*", precision, c.out.style()),
-                  arrow_grid(mdp, sol.optimal_actions, "π* (all optimal actions)", c.out.style())});
+                 {value_grid(mdp, sol.values, "v*", precision, c.out),
+                  arrow_grid(mdp, sol.optimal_actions, "π* (all optimal actions)", c.out)});
     return;
   }
-  if (mdp.grid()) print_blocks(c, {value_grid(mdp, sol.values, "v*", precision, c.out.style())});
+  if (mdp.grid()) print_blocks(c, {value_grid(mdp, sol.values, "v*", precision, c.out)});
   rl::text::Table table;
   table.title = c.t(fmt::format("v* and the optimal actions of {}", mdp.name()));
   table.row_label_header = "state";
@@ -410,14 +456,14 @@ void section_evaluation(const Context& c, const FiniteMdp& mdp, double gamma, bo
       const int precision = snap.k.size() == 1 && snap.k != "∞" ? 2 : 1;
       const ActionSets greedy = tab::improve_policy(mdp, snap.values, gamma, 1e-9).actions;
       print_blocks(c,
-                   {value_grid(mdp, snap.values, "v_k for " + snap.title, precision, c.out.style()),
-                    arrow_grid(mdp, greedy, "greedy policy w.r.t. v_" + snap.k, c.out.style())},
+                   {value_grid(mdp, snap.values, "v_k for " + snap.title, precision, c.out),
+                    arrow_grid(mdp, greedy, "greedy policy w.r.t. v_" + snap.k, c.out)},
                    4);
       c.line();
     }
   } else if (mdp.grid()) {
     print_blocks(
-        c, {value_grid(mdp, snapshots.back().values, snapshots.back().title, 1, c.out.style())});
+        c, {value_grid(mdp, snapshots.back().values, snapshots.back().title, 1, c.out)});
   }
 
   // The exact solve and the sweep counts of both sweep modes.
@@ -470,7 +516,7 @@ void section_gridworld_35(const Context& c) {
             "−1 · γ = 0.9");
   c.formula("v_π = r^π + γ P^π v_π   solved exactly: (I − γP^π) v_π = r^π            (eq. 4.4)");
   const Values v_pi = rl::tabular::evaluate_policy_exact(mdp, TabularPolicy::uniform(mdp), gamma);
-  print_blocks(c, {value_grid(mdp, v_pi, "v_π of the random policy (Fig 3.2)", 1, c.out.style())});
+  print_blocks(c, {value_grid(mdp, v_pi, "v_π of the random policy (Fig 3.2)", 1, c.out)});
   c.formula(
       "v*(s) = max_a Σ_s' p(s'|s,a) [ r + γ v*(s') ]                              (eq. 3.19)");
   const Solution sol = solve(c, mdp, gamma, kTightTheta);
@@ -498,6 +544,8 @@ struct Run {
   ActionSets actions{};
   std::vector<double> residuals{};
   bool converged = false;
+  bool budget_spent = false;  // stopped because it reached --budget
+  std::string note{};         // instead of "optimal π" (a skipped method)
 };
 
 void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bool book) {
@@ -510,7 +558,16 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
   c.formula("PI: evaluate π exactly (or to θ), then π ← greedy(v_π); stop when π is stable");
   c.formula("VI: v ← max_a [ r + γ P v ] once per sweep (eq. 4.10); stop when max |Δ| < θ");
   const long long pairs = mdp.num_pairs();
+  const int budget = budget_sweeps(c.settings.budget, mdp);  // sweeps per method
   std::vector<Run> runs;
+  // Every sweep advances the method's progress bar (large models only).
+  auto with_bar = [](rl::text::ProgressBar* bar, tab::SweepObserver inner) -> tab::SweepObserver {
+    if (!bar) return inner;
+    return [bar, inner = std::move(inner)](const tab::SweepInfo& info) {
+      bar->advance();
+      if (inner) inner(info);
+    };
+  };
 
   auto value_run = [&](const std::string& name, const std::string& short_name, tab::SweepMode mode,
                        tab::InitialValues initial) {
@@ -526,10 +583,11 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
         *previous = info.values;
       };
     }
+    const auto bar = sweep_bar(c.out, mdp, short_name, budget);
     tab::ValueIterationResult r = tab::value_iteration(
         mdp,
-        {.gamma = gamma, .theta = theta, .max_sweeps = 1'000'000, .mode = mode, .initial = initial},
-        trace);
+        {.gamma = gamma, .theta = theta, .max_sweeps = budget, .mode = mode, .initial = initial},
+        with_bar(bar.get(), trace));
     run.ms = ms_since(start);
     run.iterations = run.sweeps = r.sweeps;
     run.backups = r.backups_per_sweep * r.sweeps;
@@ -537,6 +595,7 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
     run.actions = std::move(r.optimal_actions);
     run.residuals = std::move(r.residuals);
     run.converged = r.converged;
+    run.budget_spent = !r.converged && r.sweeps >= budget;
     runs.push_back(std::move(run));
   };
   value_run("value iteration, synchronous", "VI", tab::SweepMode::Synchronous,
@@ -548,8 +607,9 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
   {
     Run run{.method = "Q-value iteration", .short_name = "Q-VI"};
     const auto start = Clock::now();
-    tab::QValueIterationResult r =
-        tab::q_value_iteration(mdp, {.gamma = gamma, .theta = theta, .max_sweeps = 1'000'000});
+    const auto bar = sweep_bar(c.out, mdp, run.short_name, budget);
+    tab::QValueIterationResult r = tab::q_value_iteration(
+        mdp, {.gamma = gamma, .theta = theta, .max_sweeps = budget}, with_bar(bar.get(), {}));
     run.ms = ms_since(start);
     run.iterations = run.sweeps = r.sweeps;
     run.backups = pairs * r.sweeps;
@@ -557,20 +617,37 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
     run.actions = std::move(r.optimal_actions);
     run.residuals = std::move(r.residuals);
     run.converged = r.converged;
+    run.budget_spent = !r.converged && r.sweeps >= budget;
     runs.push_back(std::move(run));
   }
   std::optional<std::string> pi_error;
-  for (bool exact : {true, false}) {
-    Run run{.method = exact ? "policy iteration, exact solve" : "policy iteration, in place",
-            .short_name = exact ? "PI exact" : "PI (evaluation sweeps)"};
+  for (const tab::EvaluationMethod evaluation :
+       {tab::EvaluationMethod::Exact, tab::EvaluationMethod::Iterative,
+        tab::EvaluationMethod::Modified}) {
+    const bool exact = evaluation == tab::EvaluationMethod::Exact;
+    const bool modified = evaluation == tab::EvaluationMethod::Modified;
+    Run run{.method = exact      ? "policy iteration, exact solve"
+                      : modified ? "policy iteration, modified"
+                                 : "policy iteration, in place",
+            .short_name = exact      ? "PI exact"
+                          : modified ? "PI modified"
+                                     : "PI (evaluation sweeps)"};
+    if (exact && mdp.num_states() > kExactSolveLimit) {
+      run.note = fmt::format("skipped: > {} states", kExactSolveLimit);
+      runs.push_back(std::move(run));
+      continue;
+    }
     try {
       const auto start = Clock::now();
+      const auto bar = exact ? nullptr : sweep_bar(c.out, mdp, run.short_name, budget);
       tab::PolicyIterationResult r = tab::policy_iteration(
           mdp,
           {.gamma = gamma,
-           .evaluation = exact ? tab::EvaluationMethod::Exact : tab::EvaluationMethod::Iterative,
+           .evaluation = evaluation,
            .theta = std::min(theta, 1e-8),
-           .max_sweeps = 1'000'000});
+           .max_sweeps = budget,
+           .max_total_sweeps = budget},
+          {}, with_bar(bar.get(), {}));
       run.ms = ms_since(start);
       run.iterations = r.iterations;
       for (int s : r.sweeps_per_iteration) run.sweeps += s;
@@ -579,16 +656,20 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
       run.actions = std::move(r.optimal_actions);
       run.residuals = std::move(r.residuals);
       run.converged = r.converged;
+      run.budget_spent = !exact && !r.converged && run.sweeps >= budget;
       runs.push_back(std::move(run));
     } catch (const rl::InvalidModel& e) {
       pi_error = e.what();
     }
   }
   {
-    Run run{.method = "modified PI, k = 5 sweeps", .short_name = "modified PI"};
+    Run run{.method = "modified PI, k = 5 sweeps", .short_name = "modified PI, k = 5"};
     const auto start = Clock::now();
-    tab::ModifiedPolicyIterationResult r =
-        tab::modified_policy_iteration(mdp, {.gamma = gamma, .sweeps = 5, .theta = theta});
+    const int rounds = std::max(1, budget / 5);  // 5 sweeps a round
+    const auto bar = sweep_bar(c.out, mdp, run.short_name, budget);
+    tab::ModifiedPolicyIterationResult r = tab::modified_policy_iteration(
+        mdp, {.gamma = gamma, .sweeps = 5, .theta = theta, .max_iterations = rounds},
+        with_bar(bar.get(), {}));
     run.ms = ms_since(start);
     run.iterations = r.iterations;
     run.sweeps = r.sweeps;
@@ -597,21 +678,31 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
     run.actions = std::move(r.optimal_actions);
     run.residuals = std::move(r.residuals);
     run.converged = r.converged;
+    run.budget_spent = !r.converged && r.iterations >= rounds;
     runs.push_back(std::move(run));
   }
 
-  // v* to compare with: the exact policy-iteration result when there is one, else a tight VI.
+  // v* to compare with: the exact policy-iteration result when there is one, else that of
+  // modified policy iteration (v of a stable policy to θ), else a tight VI within the budget.
   Values v_star;
   ActionSets best;
-  const auto exact_pi = std::find_if(runs.begin(), runs.end(), [](const Run& run) {
-    return run.method == "policy iteration, exact solve";
-  });
-  if (exact_pi != runs.end() && exact_pi->converged) {
+  auto converged_run = [&](const std::string& method) {
+    return std::find_if(runs.begin(), runs.end(), [&](const Run& run) {
+      return run.method == method && run.converged;
+    });
+  };
+  bool v_star_known = true;
+  if (const auto exact_pi = converged_run("policy iteration, exact solve");
+      exact_pi != runs.end()) {
     v_star = exact_pi->values;
+  } else if (const auto modified_pi = converged_run("policy iteration, modified");
+             modified_pi != runs.end()) {
+    v_star = modified_pi->values;
   } else {
-    v_star =
-        tab::value_iteration(mdp, {.gamma = gamma, .theta = kTightTheta, .max_sweeps = 1'000'000})
-            .values;
+    tab::ValueIterationResult r =
+        tab::value_iteration(mdp, {.gamma = gamma, .theta = kTightTheta, .max_sweeps = budget});
+    v_star = std::move(r.values);
+    v_star_known = r.converged;
   }
   best = tab::improve_policy(mdp, v_star, gamma, 1e-6).actions;
 
@@ -620,20 +711,42 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
   table.row_label_header = "method";
   table.columns = {"iterations", "sweeps", "backups", "time ms", "max |v − v*|", "optimal π"};
   table.precision = {0, 0, 0, 3, 1};
+  bool any_budget_spent = false;
   for (const Run& run : runs) {
+    if (!run.note.empty()) {
+      table.add_row(c.t(run.method), {std::monostate{}, std::monostate{}, std::monostate{},
+                                      std::monostate{}, std::monostate{}, run.note});
+      continue;
+    }
     // The greedy policy is optimal when every action it takes is optimal.
     bool optimal = run.converged;
     for (State s = 0; s < mdp.num_states() && optimal; ++s) {
       for (Action a : run.actions[s]) optimal = optimal && best.contains(s, a);
     }
+    any_budget_spent = any_budget_spent || run.budget_spent;
+    const std::string verdict = run.converged      ? (optimal ? "yes" : "no")
+                                : run.budget_spent ? "stopped at budget"
+                                                   : "not converged";
     table.add_row(c.t(run.method),
                   {static_cast<double>(run.iterations), static_cast<double>(run.sweeps),
                    static_cast<double>(run.backups), run.ms,
                    fmt::format("{:.1e}", (run.values - v_star).lpNorm<Eigen::Infinity>()),
-                   std::string(run.converged ? (optimal ? "yes" : "no") : "not converged")});
+                   verdict});
   }
   c.out.table(table);
   if (pi_error) c.line("  policy iteration: " + *pi_error);
+  if (any_budget_spent) {
+    c.line(fmt::format(
+        "  stopped at budget: the method stopped at the budget of {} sweeps (--budget {:g} "
+        "backups ÷ {} state-action pairs) before max |Δ| < θ",
+        budget, c.settings.budget, pairs));
+  }
+  if (!v_star_known) {
+    c.line(fmt::format(
+        "  no reference converged within the budget: max |v − v*| compares with value "
+        "iteration after {} sweeps, not with v*",
+        budget));
+  }
 
   // Residual curves: log10 max |Δ| per sweep.
   std::vector<rl::text::Series> series;
@@ -926,6 +1039,10 @@ int run_lesson_dp(int argc, char** argv) {
                "Stop sweeping when max |Δ| < θ (evaluation and the comparison); the v* pictures "
                "use 1e-10",
                1e-15, 1.0);
+  app.add_real("--budget", settings.budget,
+               "State-action backups each method may spend (sweeps = budget / pairs); a method "
+               "that reaches it stops and the comparison says so",
+               1e3, 1e12);
   app.add_choice("--method", settings.method, "How v* and π* are computed for the pictures",
                  kMethods);
   app.add_text("--state", settings.state,
@@ -944,7 +1061,8 @@ int run_lesson_dp(int argc, char** argv) {
     custom = rl::mdp::build_gridworld(rl::mdp::load_gridworld_map(settings.map_file));
   }
   Context c{.out = out, .settings = settings, .trace_state = std::nullopt};
-  const FiniteMdp traced = custom ? *custom : rl::mdp::small_gridworld_4_1();
+  const FiniteMdp example_4_1 = rl::mdp::small_gridworld_4_1();
+  const FiniteMdp& traced = custom ? *custom : example_4_1;  // no copy of a large model
   if (!settings.state.empty()) {
     const State s = parse_state(traced, settings.state);  // checked even without --trace
     if (out.trace()) c.trace_state = s;
@@ -971,11 +1089,24 @@ int run_lesson_dp(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: Fig 4.1's last row, v_π of the random policy (an exact linear solve) and
+// the greedy policy with respect to it.
+void preview_dp(rl::cli::Output& out) {
+  const FiniteMdp mdp = rl::mdp::small_gridworld_4_1();
+  const Values v = rl::tabular::evaluate_policy_exact(mdp, TabularPolicy::uniform(mdp), 1.0);
+  const rl::tabular::GreedyPolicy greedy = rl::tabular::improve_policy(mdp, v, 1.0);
+  out.line(rl::text::side_by_side(
+      {value_grid(mdp, v, "v_π of the random policy (Fig 4.1)", 0, out),
+       arrow_grid(mdp, greedy.actions, "greedy w.r.t. v_π: already optimal", out)},
+      4));
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-dp",
      .summary = "dynamic programming: policy evaluation, policy and value iteration",
      .figure = "S&B Fig 3.2, 3.5, 4.1, 4.2, 4.3",
      .run = run_lesson_dp,
-     .order = 20}};
+     .order = 20,
+     .preview = preview_dp}};
 
 }  // namespace

@@ -24,6 +24,7 @@
 
 #include <fmt/core.h>
 
+#include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
@@ -424,12 +425,14 @@ void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, d
   auto policies = [&](int episode, int steps0, int stepsn) {
     print_blocks(
         out,
-        {rl::text::render_policy_grid(
+        {out.policy_grid_block(
              shape, policy_arrows(p.mdp, plain.q()),
-             fmt::format("n = 0 after episode {} ({} steps)", episode, steps0), out.style()),
-         rl::text::render_policy_grid(
+             fmt::format("n = 0 after episode {} ({} steps)", episode, steps0),
+             rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, plain.q()))),
+         out.policy_grid_block(
              shape, policy_arrows(p.mdp, planner.q()),
-             fmt::format("n = {} after episode {} ({} steps)", n, episode, stepsn), out.style())});
+             fmt::format("n = {} after episode {} ({} steps)", n, episode, stepsn),
+             rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, planner.q())))});
   };
   for (int e = 1; e <= s.episodes; ++e) {
     tracing = out.trace() && e <= shown;
@@ -455,6 +458,9 @@ void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, d
   const std::vector<double> values =
       rl::cli::values_on_grid(p.mdp, state_values(p.mdp, planner.q()));
   const std::vector<std::uint16_t> arrows = policy_arrows(p.mdp, planner.q());
+  out.grid_csv(fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n,
+                           s.episodes),
+               rl::cli::value_policy_cells(p.mdp, state_values(p.mdp, planner.q()), arrows));
   std::string picture;
   for (int precision = 3; precision >= 0; --precision) {
     picture = rl::text::render_value_policy_grid(
@@ -857,11 +863,47 @@ int run_lesson_dyna(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: Fig 8.2's steps per episode on the Dyna maze for n = 0, 5 and 50 planning
+// steps (20 runs instead of 30).
+void preview_dyna(rl::cli::Output& out) {
+  const FiniteMdp maze = rl::mdp::dyna_maze();
+  const int runs = 20;
+  const int episodes = 50;
+  std::vector<rl::text::Series> series;
+  for (const int n : {0, 5, 50}) {
+    const std::vector<double> curve =
+        mean_over_runs(runs, episodes, 2, [&](int r, std::vector<double>& steps) {
+          MdpEnvironment env(maze);
+          Rng rng = run_rng(out, kStepsPerEpisode + static_cast<std::uint64_t>(n), r);
+          DynaQ agent(env, {.alpha = 0.1, .gamma = 0.95, .epsilon = 0.1, .planning_steps = n});
+          for (int e = 0; e < episodes; ++e) {
+            steps[static_cast<std::size_t>(e)] =
+                rl::tabular::run_episode(env, agent, rng, {.max_steps = 100000}).steps;
+          }
+        });
+    rl::text::Series line{.name = fmt::format("n = {}", n), .y = {}, .x = {}};
+    for (int e = 1; e < episodes; ++e) {  // from episode 2, as in the book
+      line.x.push_back(e + 1);
+      line.y.push_back(curve[static_cast<std::size_t>(e)]);
+    }
+    series.push_back(std::move(line));
+  }
+  out.line(rl::text::render_line_chart(
+      series,
+      {.title = "Dyna-Q on the maze (Fig 8.2, 20 runs): steps per episode, n planning steps",
+       .x_label = "episode",
+       .y_label = "",
+       .width = 90,
+       .height = 5},
+      out.style()));
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-dyna",
      .summary = "planning with a model: Dyna-Q, Dyna-Q+ on changing mazes, prioritized sweeping",
      .figure = "S&B Ex. 8.1-8.4, Fig 8.2-8.5",
      .run = run_lesson_dyna,
-     .order = 45}};
+     .order = 45,
+     .preview = preview_dyna}};
 
 }  // namespace

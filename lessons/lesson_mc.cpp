@@ -24,6 +24,7 @@
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
+#include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
@@ -167,7 +168,36 @@ std::string hand_grid(const std::string& title, bool usable,
 
 // Values in hundredths, so that two panels fit in 100 columns: −27 is −0.27. ±1.00 (only a
 // noisy estimate gets there) is shown as ±99 to keep a space between the columns.
-std::string value_grid(const std::string& title, bool usable, const Values& v) {
+// A panel's cells for the CSV: row 0 is the player's sum 21, row 9 the sum 12; column 0 the
+// dealer's ace, column 9 a ten; the state is the hand's state number.
+rl::text::GridCsv hand_cells(bool usable) {
+  rl::text::GridCsv grid{.rows = 10, .cols = 10, .states = {}, .values = {}, .actions = {},
+                         .probabilities = {}, .arrows = {}};
+  for (int sum = 21; sum >= 12; --sum) {
+    for (int d = 1; d <= 10; ++d) grid.states.push_back(bj::encode(sum, d, usable));
+  }
+  return grid;
+}
+
+// With --csv, the panel's policy as <title>.csv: π(stick), π(hit) and the action shown.
+void hand_policy_csv(rl::cli::Output& out, const std::string& title, bool usable,
+                     const std::function<Action(State)>& action) {
+  rl::text::GridCsv grid = hand_cells(usable);
+  grid.actions = {"stick", "hit"};
+  for (const State x : grid.states) {
+    const Action a = action(x);
+    grid.probabilities.push_back({a == bj::kStick ? 1.0 : 0.0, a == bj::kHit ? 1.0 : 0.0});
+    grid.arrows.emplace_back(a == bj::kStick ? "stick" : "hit");
+  }
+  out.grid_csv(title, grid);
+}
+
+// With --csv, the values are also written as <title>.csv at full precision (see hand_cells).
+std::string value_grid(rl::cli::Output& out, const std::string& title, bool usable,
+                       const Values& v) {
+  rl::text::GridCsv grid = hand_cells(usable);
+  for (const State x : grid.states) grid.values.push_back(v(x));
+  out.grid_csv(title, grid);
   return hand_grid(title, usable, [&](State s) {
     return std::to_string(std::clamp(std::lround(v(s) * 100.0), -99L, 99L));
   });
@@ -314,9 +344,10 @@ void print_figure_5_1(rl::cli::Output& out, const Blackjack& bjk, const Settings
     const Values& v = games == early_games ? early : mc.v();
     for (const bool usable : {true, false}) {
       print_blocks(
-          out, {value_grid(fmt::format("{}: MC after {}", panel_name(usable), with_commas(games)),
+          out, {value_grid(out,
+                           fmt::format("{}: MC after {}", panel_name(usable), with_commas(games)),
                            usable, v),
-                value_grid(say(fmt::format("{}: exact v_π", panel_name(usable))), usable,
+                value_grid(out, say(fmt::format("{}: exact v_π", panel_name(usable))), usable,
                            bjk.v_stick20)});
     }
     const Error err = error_over_hands(v, bjk.v_stick20);
@@ -409,6 +440,10 @@ void print_figure_5_2(rl::cli::Output& out, const Blackjack& bjk, const Settings
   say.line();
   for (const bool usable : {true, false}) {
     const std::string name = panel_name(usable);
+    hand_policy_csv(out, say(fmt::format("{}: π from MC ES", name)), usable,
+                    [&](State x) { return es.policy[static_cast<std::size_t>(x)]; });
+    hand_policy_csv(out, say(fmt::format("{}: π* (value iteration)", name)), usable,
+                    [&](State x) { return optimal[x].front(); });
     print_blocks(out,
                  {hand_grid(say(fmt::format("{}: π from MC ES", name)), usable,
                             [&](State x) {
@@ -417,8 +452,9 @@ void print_figure_5_2(rl::cli::Output& out, const Blackjack& bjk, const Settings
                             }),
                   hand_grid(say(fmt::format("{}: π* (value iteration)", name)), usable,
                             [&](State x) { return letter(optimal[x].front()) + " "; }),
-                  value_grid(say(fmt::format("{}: max_a Q, MC ES", name)), usable, es.v),
-                  value_grid(say(fmt::format("{}: exact v*", name)), usable, bjk.optimal.values)});
+                  value_grid(out, say(fmt::format("{}: max_a Q, MC ES", name)), usable, es.v),
+                  value_grid(out, say(fmt::format("{}: exact v*", name)), usable,
+                             bjk.optimal.values)});
   }
   const Error err = error_over_hands(es.v, bjk.optimal.values);
   say.line(fmt::format("  MC ES chose the optimal action in {} of the 200 states.", agree));
@@ -882,6 +918,7 @@ void print_map(rl::cli::Output& out, const MapProblem& p, const Settings& s) {
       const int cell = mdp.grid()->state_cell[static_cast<std::size_t>(x)];
       if (cell >= 0 && !tried(x)) arrows[static_cast<std::size_t>(cell)] = 0;
     }
+    out.grid_csv(say(title), rl::cli::value_policy_cells(mdp, v, arrows));
     std::string both = rl::text::render_value_policy_grid(
         shape, cells, arrows, {.title = say(title), .precision = precision}, out.style());
     if (block_width(both) <= 100) return both;
@@ -998,11 +1035,51 @@ int run_lesson_mc(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: the optimal policy of Fig 5.2 as one number per dealer card (the lowest
+// sum from which π* sticks), and how first-visit MC's estimate of the stick-on-20 policy
+// approaches the exact values (Fig 5.1).
+void preview_mc(rl::cli::Output& out) {
+  const Blackjack bjk = make_blackjack(1.0);
+  const rl::mdp::ActionValues& q = bjk.optimal.q;
+  std::string header = fmt::format("  {:<34}", "dealer showing");
+  for (int d = 1; d <= 10; ++d) header += fmt::format("{:>4}", card(d));
+  out.line("  pi*, exact (value iteration on the model): it sticks from this sum on (Fig 5.2)");
+  out.line(header);
+  for (const bool usable : {false, true}) {
+    std::string row = fmt::format("  {:<34}", panel_name(usable));
+    for (int d = 1; d <= 10; ++d) {
+      int from = 22;  // the lowest sum from which it sticks on every higher sum
+      for (int sum = 21; sum >= 12; --sum) {
+        const State st = bj::encode(sum, d, usable);
+        if (q(st, bj::kStick) < q(st, bj::kHit)) break;
+        from = sum;
+      }
+      row += fmt::format("{:>4}", from == 22 ? "-" : std::to_string(from));
+    }
+    out.line(row);
+  }
+  rl::mdp::Blackjack env;
+  rl::tabular::McPrediction mc(bjk.stick20, {.visits = rl::tabular::Visits::First,
+                                             .alpha = rl::tabular::StepSize::inverse_count(),
+                                             .gamma = 1.0});
+  Rng rng = rl::make_rng(out.seed(), kFig51);
+  std::string errors;
+  int played = 0;
+  for (const int games : {1'000, 10'000, 100'000}) {
+    for (; played < games; ++played) rl::tabular::run_episode(env, mc, rng);
+    errors += fmt::format("{}{:.3f} after {}", errors.empty() ? "" : ", ",
+                          error_over_hands(mc.v(), bjk.v_stick20).rms, with_commas(games));
+  }
+  out.line("  first-visit MC of \"stick on 20\" against the exact v_pi (Fig 5.1), RMS error:");
+  out.line(fmt::format("  {} games", errors));
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-mc",
      .summary = "Monte Carlo on blackjack: prediction, MC ES, on/off-policy control, IS",
      .figure = "S&B Ex. 5.1, 5.3, 5.4, Fig 5.1, 5.2, 5.3",
      .run = run_lesson_mc,
-     .order = 35}};
+     .order = 35,
+     .preview = preview_mc}};
 
 }  // namespace

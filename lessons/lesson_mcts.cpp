@@ -14,6 +14,7 @@
 
 #include <fmt/core.h>
 
+#include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
@@ -361,8 +362,9 @@ GridPlan plan_grid(rl::cli::Output& out, const rl::mdp::FiniteMdp& mdp, double g
     const auto next = static_cast<std::size_t>(mdp.outcomes(s, a)[0].next);
     if (dist[next] + 1 == dist[static_cast<std::size_t>(s)]) ++plan.optimal;
   }
-  plan.picture = rl::text::render_policy_grid(
-      rl::cli::grid_shape(mdp), rl::cli::arrows_on_grid(mdp, chosen), title, out.style());
+  const std::vector<std::uint16_t> arrows = rl::cli::arrows_on_grid(mdp, chosen);
+  plan.picture = out.policy_grid_block(rl::cli::grid_shape(mdp), arrows, title,
+                                       rl::cli::policy_cells(mdp, arrows));
   // Acting: plan, take the action, plan again from where it leads.
   rl::State s = 0;
   for (rl::State t = 0; t < mdp.num_states(); ++t) {
@@ -388,6 +390,15 @@ void gridworld(rl::cli::Output& out) {
   const GridPlan b =
       plan_grid(out, maze, 0.95, 0.5, iterations, "Dyna maze (S&B Ex. 8.1): +1 at G", 5);
   out.print(rl::planning::boards_side_by_side({a.picture, b.picture}, 4));
+  rl::text::Table plans;  // one row per planned grid, for the CSV
+  plans.title = "MCTS with a simulator: each gridworld";
+  plans.row_label_header = "gridworld";
+  plans.columns = {"states planned", "first actions on a shortest path", "steps from S to G"};
+  plans.add_row("S&B Ex. 4.1", {static_cast<double>(a.states), static_cast<double>(a.optimal),
+                                static_cast<double>(a.steps_from_start)});
+  plans.add_row("Dyna maze", {static_cast<double>(b.states), static_cast<double>(b.optimal),
+                              static_cast<double>(b.steps_from_start)});
+  out.csv(plans.title, rl::text::to_csv(plans));
   out.line(
       fmt::format("  First actions on a shortest path: {} of {} states in the 4x4 gridworld "
                   "(c = 10),",
@@ -536,11 +547,28 @@ int run_mcts(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: the position of the lesson (X corner, O centre, X opposite corner) and the
+// top of UCT's tree after 2000 iterations: the visits go to the edges, the moves that draw.
+void preview_mcts(rl::cli::Output& out) {
+  using namespace rl::planning;
+  const TicTacToe game;
+  const TicTacToe::State root = lesson_position(game);
+  Mcts<TicTacToe> mcts(game, {});
+  mcts.set_root(root);
+  rl::Rng rng = rl::make_rng(out.seed(), 2);
+  for (int i = 0; i < 2000; ++i) mcts.iterate(rng);
+  const std::string board = game.render(root, board_style(out));
+  const std::string tree = render_tree(
+      game, mcts.tree(), {.depth = 1, .max_children = 4, .unicode = out.style().unicode});
+  out.print(boards_side_by_side({board, "UCT after 2000 iterations, O to move:\n" + tree}, 4));
+}
+
 const rl::cli::Registrar registrar{{.name = "lesson-mcts",
                                     .summary = "Monte Carlo tree search: UCT in four steps, "
                                                "PUCT, tournaments",
                                     .figure = "course lectures: MCTS, AlphaZero; S&B 8.11",
                                     .run = run_mcts,
-                                    .order = 61}};
+                                    .order = 61,
+                                    .preview = preview_mcts}};
 
 }  // namespace

@@ -131,8 +131,11 @@ void print_corridor(rl::cli::Output& out, const Settings& s) {
                                     runs, episodes));
     for (const std::string& line : rl::text::split_lines(formula)) out.formula(line);
     std::vector<rl::text::Series> series;
-    for (const rl::deep::LearningCurve& c : *curves)
+    std::vector<rl::text::Series> unsmoothed;  // for the CSV
+    for (const rl::deep::LearningCurve& c : *curves) {
       series.push_back({.name = c.label, .y = rl::cli::moving_average(c.mean_return, 10), .x = {}});
+      unsmoothed.push_back({.name = c.label, .y = c.mean_return, .x = {}});
+    }
     series.push_back({.name = "v* = -11.66", .y = optimum, .x = {}});
     out.chart(series, {.title = "Total reward per episode (moving average of 10)",
                        .x_label = "episode",
@@ -140,7 +143,8 @@ void print_corridor(rl::cli::Output& out, const Settings& s) {
                        .width = 96,
                        .height = 14,
                        .y_min = -90.0,
-                       .y_max = -10.0});
+                       .y_max = -10.0},
+              unsmoothed);
   }
   out.line(fmt::format("  both figures: {} episodes in {:.2f} s", 5 * episodes * runs, seconds));
   out.line();
@@ -369,7 +373,11 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
   const std::vector<PolicyRun>& runs = first.runs;
 
   std::vector<rl::text::Series> curves;
-  for (const PolicyRun& r : runs) curves.push_back(rl::cli::training_curve(r.name, r.result, 20));
+  std::vector<rl::text::Series> unsmoothed;  // for the CSV
+  for (const PolicyRun& r : runs) {
+    curves.push_back(rl::cli::training_curve(r.name, r.result, 20));
+    unsmoothed.push_back(rl::cli::training_curve(r.name, r.result, 1));
+  }
   out.chart(curves, {.title = "Learning curves: return of the training episodes (moving average "
                               "of 20) against environment steps",
                      .x_label = "steps (log scale)",
@@ -378,7 +386,8 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
                      .height = 16,
                      .log_x = true,
                      .y_min = 0.0,
-                     .y_max = 500.0});
+                     .y_max = 500.0},
+            unsmoothed);
   out.table(rl::cli::comparison_table(seeds > 1
                                           ? "On-policy methods on CartPole-v1 (the first seed)"
                                           : "On-policy methods on CartPole-v1",
@@ -401,6 +410,16 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
                    recent_spread(g, 200), mean});
   }
   out.table(noise);
+  if (out.writes_csv()) {  // every learner of every seed, one row each
+    std::vector<rl::text::Table> each;
+    std::vector<std::string> keys;
+    for (std::size_t k = 0; k < per_seed.size(); ++k) {
+      each.push_back(rl::cli::comparison_table("", per_seed[k], kSolved));
+      keys.push_back(std::to_string(k + 1));
+    }
+    out.csv("On-policy methods on CartPole-v1, each seed",
+            rl::text::to_csv(rl::text::stack_tables("", "seed", keys, each)));
+  }
   const PolicyRun* fastest = nullptr;
   for (const PolicyRun& r : runs) {
     const long long at = r.result.first_step_reaching(kSolved);
@@ -542,11 +561,35 @@ int run_lesson_pg(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: Example 13.1's exact v(start) against p = π(right); its peak is the
+// stochastic optimum p* = 2 − √2 that no ε-greedy policy reaches.
+void preview_pg(rl::cli::Output& out) {
+  std::vector<double> x, y;
+  for (int i = 1; i <= 99; ++i) {
+    x.push_back(i / 100.0);
+    y.push_back(rl::deep::short_corridor_start_value(i / 100.0));
+  }
+  const double p_star = rl::deep::short_corridor_optimal_probability();
+  out.line(rl::text::render_line_chart(
+      {{.name = "v(start)", .y = y, .x = x}},
+      {.title = fmt::format("Short corridor (Example 13.1): the best policy is stochastic, "
+                            "p* = {:.3f}, v = {:.2f}",
+                            p_star, rl::deep::short_corridor_start_value(p_star)),
+       .x_label = "p = pi(right)",
+       .y_label = "",
+       .width = 80,
+       .height = 5,
+       .y_min = -60.0,
+       .y_max = 0.0},
+      out.style()));
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-pg",
      .summary = "policy gradients: REINFORCE (with a baseline), A2C, PPO; short corridor, CartPole",
      .figure = "S&B Ex. 13.1, Fig 13.1, 13.2; PPO paper Fig 1",
      .run = run_lesson_pg,
-     .order = 57}};
+     .order = 57,
+     .preview = preview_pg}};
 
 }  // namespace

@@ -21,6 +21,7 @@
 
 #include <fmt/core.h>
 
+#include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
@@ -285,6 +286,31 @@ void print_snapshots(rl::cli::Output& out, const FiniteMdp& walk, const Values& 
 // ---------------------------------------------------------------------------------------------
 // Example 6.2 (right): RMS error curves
 
+// The mean RMS error after 0, 1, ..., episodes walks of TD(0) (td) or constant-α every-visit MC,
+// V_0 = 0.5, over `runs` runs drawn from `stream`.
+std::vector<double> rms_curve(const FiniteMdp& walk, const Values& truth, double gamma, bool td,
+                              double alpha, int runs, int episodes, int threads,
+                              std::uint64_t stream) {
+  const int n = walk.num_states();
+  const int points = episodes + 1;
+  return mean_over_runs(runs, points, threads, [&](int r, std::vector<double>& rms) {
+    rl::mdp::MdpEnvironment env(walk);
+    Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
+    rl::tabular::TdZero td0(n, {.alpha = alpha, .gamma = gamma, .initial_value = 0.5});
+    rl::tabular::McPrediction mc(
+        n, {.visits = rl::tabular::Visits::Every, .alpha = alpha, .gamma = gamma, .initial_value = 0.5});
+    rms[0] = rms_error(walk, td ? td0.v() : mc.v(), truth);
+    for (int e = 1; e < points; ++e) {
+      if (td) {
+        rl::tabular::run_episode(env, td0, rng);
+      } else {
+        rl::tabular::run_episode(env, mc, rng);
+      }
+      rms[static_cast<std::size_t>(e)] = rms_error(walk, td ? td0.v() : mc.v(), truth);
+    }
+  });
+}
+
 void print_rms_curves(rl::cli::Output& out, const FiniteMdp& walk, const Values& truth,
                       const Settings& s, double gamma) {
   struct Method {
@@ -299,7 +325,6 @@ void print_rms_curves(rl::cli::Output& out, const FiniteMdp& walk, const Values&
   out.formula(
       "RMS(V) = sqrt( (1/5) sum_s (V(s) - v_pi(s))^2 ),   v_pi from the exact solve (1/6 ... 5/6)");
 
-  const int n = walk.num_states();
   const int points = s.episodes + 1;
   std::vector<rl::text::Series> series;
   rl::text::Table table;
@@ -314,26 +339,9 @@ void print_rms_curves(rl::cli::Output& out, const FiniteMdp& walk, const Values&
 
   for (std::size_t m = 0; m < methods.size(); ++m) {
     const Method method = methods[m];
-    const std::uint64_t stream = rl::derive_seed(out.seed(), kRmsCurves + m);
     const std::vector<double> curve =
-        mean_over_runs(s.runs, points, s.threads, [&](int r, std::vector<double>& rms) {
-          rl::mdp::MdpEnvironment env(walk);
-          Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
-          rl::tabular::TdZero td(n, {.alpha = method.alpha, .gamma = gamma, .initial_value = 0.5});
-          rl::tabular::McPrediction mc(n, {.visits = rl::tabular::Visits::Every,
-                                           .alpha = method.alpha,
-                                           .gamma = gamma,
-                                           .initial_value = 0.5});
-          rms[0] = rms_error(walk, method.td ? td.v() : mc.v(), truth);
-          for (int e = 1; e < points; ++e) {
-            if (method.td) {
-              rl::tabular::run_episode(env, td, rng);
-            } else {
-              rl::tabular::run_episode(env, mc, rng);
-            }
-            rms[static_cast<std::size_t>(e)] = rms_error(walk, method.td ? td.v() : mc.v(), truth);
-          }
-        });
+        rms_curve(walk, truth, gamma, method.td, method.alpha, s.runs, s.episodes, s.threads,
+                  rl::derive_seed(out.seed(), kRmsCurves + m));
     const std::string name =
         fmt::format("{} alpha={}", method.td ? "TD" : "MC", number(method.alpha));
     rl::text::Series line{.name = name, .y = curve, .x = {}};
@@ -737,7 +745,10 @@ void print_grid(rl::cli::Output& out, const GridProblem& p, const Settings& s) {
     }
   }
   const std::string in_units = unit > 1.0 ? fmt::format(" (in units of {:g})", unit) : "";
+  // With --csv each grid is also written, v(s) at full precision (not in units), as
+  // "<name> on <map>.csv".
   auto grid = [&](const Values& v, const std::string& name, const std::string& note) {
+    out.grid_csv(name + " on " + p.mdp.name(), rl::cli::value_cells(p.mdp, v));
     return render(v, name + in_units + note);
   };
   // The largest error over the states the episodes visited (the others were never updated).
@@ -822,11 +833,38 @@ int run_lesson_td(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: Example 6.2's RMS error curves of TD(0) and constant-α MC, 100 runs.
+void preview_td(rl::cli::Output& out) {
+  const FiniteMdp walk = rl::mdp::random_walk();
+  const Values truth =
+      rl::tabular::evaluate_policy_exact(walk, rl::mdp::TabularPolicy::uniform(walk), 1.0);
+  std::vector<rl::text::Series> series;
+  for (const bool td : {true, false}) {
+    const double alpha = td ? 0.1 : 0.02;
+    rl::text::Series line{
+        .name = fmt::format("{} alpha={}", td ? "TD(0)" : "MC", number(alpha)),
+        .y = rms_curve(walk, truth, 1.0, td, alpha, 100, 100, 2,
+                       rl::derive_seed(out.seed(), kRmsCurves + (td ? 1 : 4))),
+        .x = {}};
+    for (std::size_t e = 0; e < line.y.size(); ++e) line.x.push_back(static_cast<double>(e));
+    series.push_back(std::move(line));
+  }
+  out.line(rl::text::render_line_chart(
+      series,
+      {.title = "RMS error on the random walk (Example 6.2, 100 runs): TD learns faster than MC",
+       .x_label = "episodes",
+       .y_label = "",
+       .width = 96,
+       .height = 5},
+      out.style()));
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-td",
      .summary = "TD prediction: TD(0) vs MC, batch training, n-step TD, TD(lambda)",
      .figure = "S&B Ex. 6.2, Fig 6.2, 7.2, 12.6, Ex. 4.1",
      .run = run_lesson_td,
-     .order = 30}};
+     .order = 30,
+     .preview = preview_td}};
 
 }  // namespace

@@ -58,6 +58,16 @@ if(RL_BUILD_LESSONS)
     "printf '4\\n0\\n2\\n' | $<TARGET_FILE:lesson-minimax> --play --ascii --color never")
   add_test(NAME cli.readme_catalogue_is_current COMMAND ${CMAKE_COMMAND} -DTOUR=$<TARGET_FILE:tour>
     -DREADME=${PROJECT_SOURCE_DIR}/README.md -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_catalogue.cmake)
+  # --csv DIR writes the value and policy grids, the raw curve beside the smoothed one, one row
+  # per run.
+  add_test(NAME cli.csv_files.lesson-dp COMMAND ${CMAKE_COMMAND} -DLESSON=$<TARGET_FILE:lesson-dp>
+    -DDIR=${CMAKE_CURRENT_BINARY_DIR}/csv_files/lesson-dp
+    "-DCHECKS=v.csv=row,col,state,value|v-k-for-k-1.csv=row,col,state,value|pi-all-optimal-actions.csv=row,col,state,up,down,left,right,arrows"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lesson_csv_files.cmake)
+  add_test(NAME cli.csv_files.lesson-control COMMAND ${CMAKE_COMMAND}
+    -DLESSON=$<TARGET_FILE:lesson-control> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/csv_files/lesson-control
+    "-DCHECKS=figure-6-4-each-run.csv=method,run,mean sum of rewards,mean of the last 100,greedy path reaches G,greedy path steps,greedy path return|figure-6-4-sum-of-rewards-during-episode-mean-over-runs-smoothed-over-10-episodes.csv=x,SARSA,SARSA (smoothed),Q-learning,Q-learning (smoothed),Expected SARSA,Expected SARSA (smoothed)|max-a-q-s-a-after-170-episodes.csv=row,col,state,value|the-greedy-path.csv=row,col,state,up,down,left,right,arrows"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lesson_csv_files.cmake)
 endif()
 
 # `cmake --install` into a temporary prefix, then build a tiny project against it.

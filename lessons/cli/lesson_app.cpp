@@ -265,7 +265,8 @@ LessonApp::LessonApp(std::string name, std::string description)
   app_->add_option("--seed", options_.seed, "Random seed; the same seed gives the same output")
       ->check(seed_value());
   app_->add_flag("--quick", options_.quick, "Small budget: finishes in about a second");
-  app_->add_option("--csv", options_.csv_dir, "Also write every table and chart as DIR/<title>.csv")
+  app_->add_option("--csv", options_.csv_dir,
+                   "Also write every table, chart and grid as DIR/<title>.csv")
       ->type_name("DIR");
   app_->add_option("--color", color_text_,
                    "Colour: auto (a terminal and NO_COLOR unset), always, never")

@@ -9,9 +9,14 @@
 
 #include <fmt/core.h>
 
+#include "lessons/text/style.hpp"
+
 namespace rl::text {
 
-std::string slugify(const std::string& title) {
+std::string slugify(const std::string& text) {
+  // Greek letters and symbols by their ASCII spellings first, so that a title gives the same
+  // name with and without --ascii (v_π -> "v-pi", ε -> "eps").
+  const std::string title = to_ascii(text);
   std::string slug;
   bool pending_dash = false;
   for (std::size_t i = 0; i < title.size(); ++i) {

@@ -11,9 +11,10 @@
 
 namespace rl::text {
 
-// "Figure 2.2: average reward" -> "figure-2-2-average-reward" (lower-case ASCII letters and digits,
-// runs of anything else become one '-'; ANSI colour sequences are dropped; empty titles become
-// "table").
+// "Figure 2.2: average reward" -> "figure-2-2-average-reward": the title spelled in ASCII as
+// to_ascii does (Greek letters by their names: "v_π" -> "v_pi", "ε" -> "eps"), then lower-case
+// ASCII letters and digits, runs of anything else become one '-'; ANSI colour sequences are
+// dropped; empty titles become "table". So --ascii does not change a file's name.
 std::string slugify(const std::string& title);
 
 // RFC 4180 CSV: fields with , " or newlines are quoted, quotes doubled. Header row first.

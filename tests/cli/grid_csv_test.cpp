@@ -118,9 +118,9 @@ TEST_F(OutputCsv, GridsArePrintedAndWrittenNamedAfterTheirTitles) {
             "1,0,2,1\n"
             "1,1,3,2\n"
             "1,2,4,0\n");
-  // Without cells the picture's own: the state is the cell index, walls are skipped. "π*" has
-  // no ASCII letter, so the file is named "table".
-  EXPECT_EQ(read(dir_ / "table.csv"),
+  // Without cells the picture's own: the state is the cell index, walls are skipped. "π*" is
+  // spelled "pi*" in ASCII.
+  EXPECT_EQ(read(dir_ / "pi.csv"),
             "row,col,state,arrows\n"
             "0,0,0,left\n"
             "0,2,2,left\n"

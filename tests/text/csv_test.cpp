@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "lessons/text/style.hpp"
+
 namespace rl::text {
 namespace {
 
@@ -18,7 +20,10 @@ TEST(Slugify, LowerCaseWordsJoinedByDashes) {
   EXPECT_EQ(slugify("Figure 2.2: average reward"), "figure-2-2-average-reward");
   EXPECT_EQ(slugify("Q-learning"), "q-learning");
   EXPECT_EQ(slugify("ABC"), "abc");
-  EXPECT_EQ(slugify("ε-greedy (ε = 0.1)"), "greedy-0-1");  // non-ASCII counts as a separator
+  EXPECT_EQ(slugify("ε-greedy (ε = 0.1)"), "eps-greedy-eps-0-1");  // Greek letters by name
+  EXPECT_EQ(slugify("v_π"), slugify(to_ascii("v_π")));  // the same name with --ascii
+  EXPECT_EQ(slugify("v_π"), "v-pi");
+  EXPECT_EQ(slugify("v* (Fig 1)"), "v-fig-1");
   EXPECT_EQ(slugify("  --  "), "table");
   EXPECT_EQ(slugify(""), "table");
 }

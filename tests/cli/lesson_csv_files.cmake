@@ -1,0 +1,25 @@
+# A lesson run with --csv DIR writes the expected files: its value and policy grids one row per
+# state, with the expected header. Arguments: LESSON (the binary), DIR (emptied first), and
+# CHECKS, "file.csv=first line of the file" entries separated by '|'.
+string(REPLACE "|" ";" CHECKS "${CHECKS}")
+file(REMOVE_RECURSE "${DIR}")
+execute_process(COMMAND ${LESSON} --quick --color never --csv ${DIR}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${LESSON} --quick --csv ${DIR} exited with ${rc}\n${err}")
+endif()
+foreach(check ${CHECKS})
+  string(FIND "${check}" "=" at)
+  string(SUBSTRING "${check}" 0 ${at} name)
+  math(EXPR after "${at} + 1")
+  string(SUBSTRING "${check}" ${after} -1 header)
+  if(NOT EXISTS "${DIR}/${name}")
+    file(GLOB written RELATIVE "${DIR}" "${DIR}/*.csv")
+    message(FATAL_ERROR "${DIR}/${name} was not written; the files are:\n${written}")
+  endif()
+  file(STRINGS "${DIR}/${name}" lines)
+  list(GET lines 0 first)
+  if(NOT first STREQUAL header)
+    message(FATAL_ERROR "${name}: the header is '${first}', expected '${header}'")
+  endif()
+endforeach()
