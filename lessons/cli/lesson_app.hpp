@@ -8,6 +8,7 @@
 //     rl::cli::Output& out = app.out();
 //     out.heading("...", "...");
 //     out.table(table);   // printed, and written as CSV with --csv DIR
+//     out.value_grid(shape, values_on_grid(mdp, v), {.title = "v*"}, value_cells(mdp, v));
 //     ...
 //   }
 //
