@@ -725,7 +725,7 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
     }
     any_budget_spent = any_budget_spent || run.budget_spent;
     const std::string verdict = run.converged      ? (optimal ? "yes" : "no")
-                                : run.budget_spent ? "stopped at budget"
+                                : run.budget_spent ? "out of budget"
                                                    : "not converged";
     table.add_row(c.t(run.method),
                   {static_cast<double>(run.iterations), static_cast<double>(run.sweeps),
@@ -737,8 +737,7 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
   if (pi_error) c.line("  policy iteration: " + *pi_error);
   if (any_budget_spent) {
     c.line(fmt::format(
-        "  stopped at budget: the method stopped at the budget of {} sweeps (--budget {:g} "
-        "backups ÷ {} state-action pairs) before max |Δ| < θ",
+        "  out of budget: stopped at the budget of {} sweeps (--budget {:g} backups / {} pairs)",
         budget, c.settings.budget, pairs));
   }
   if (!v_star_known) {

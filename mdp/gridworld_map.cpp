@@ -1116,7 +1116,7 @@ FiniteMdp build_gridworld(const GridworldMap& map) {
     builder.set_start(layout.cell_state[start_cell]);
   }
   builder.set_grid(std::move(layout));
-  return builder.build();
+  return std::move(builder).build();  // moves the names and the grid into the model
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 #include "lessons/text/grid.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -419,12 +420,13 @@ std::string render_policy_summary(const GridShape& shape, const std::vector<std:
                               counts.empty() ? "none" : counts, ties));
   const Blocks b = blocks_for(shape, limits);
   lines.push_back(fmt::format(
-      "  view, an arrow per block of {}{}{} cells: the most common (a tie counts for each arrow)",
+      "  view, a character per block of {}{}{} cells: its most common arrows (* several tied)",
       b.block_rows, times(style), b.block_cols));
   std::vector<std::vector<std::string>> chars(static_cast<std::size_t>(b.view_rows));
+  std::vector<int> count(1u << kBits);  // cells of the block per arrow set
   for (int br = 0; br < b.view_rows; ++br) {
     for (int bc = 0; bc < b.view_cols; ++bc) {
-      int count[kBits] = {};
+      std::fill(count.begin(), count.end(), 0);
       bool only_walls = true;
       bool terminal = false;
       for_each_cell_of_block(shape, b, br, bc, [&](int cell) {
@@ -432,18 +434,15 @@ std::string render_policy_summary(const GridShape& shape, const std::vector<std:
         if (kind == CellKind::Wall) return;
         only_walls = false;
         terminal = terminal || kind == CellKind::Terminal;
-        if (!has_arrows(cell)) return;
-        for (int bit = 0; bit < kBits; ++bit) {
-          if (arrows[static_cast<std::size_t>(cell)] & (1u << bit)) ++count[bit];
-        }
+        if (has_arrows(cell)) ++count[arrows[static_cast<std::size_t>(cell)] & ((1u << kBits) - 1)];
       });
-      int best = 0;
-      for (int bit = 1; bit < kBits; ++bit) {
-        if (count[bit] > count[best]) best = bit;
+      std::size_t best = 1;  // the most common non-empty arrow set (equal counts: the first)
+      for (std::size_t mask = 2; mask < count.size(); ++mask) {
+        if (count[mask] > count[best]) best = mask;
       }
       std::string ch;
       if (count[best] > 0) {
-        ch = arrow_glyphs(static_cast<std::uint16_t>(1u << best), style);
+        ch = std::popcount(best) == 1 ? arrow_glyphs(static_cast<std::uint16_t>(best), style) : "*";
       } else if (terminal) {
         ch = style.unicode ? "■" : "T";
       } else {

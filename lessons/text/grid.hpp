@@ -102,9 +102,10 @@ std::string render_value_summary(const GridShape& shape, const std::vector<doubl
                                  const Style& style);
 
 // The same for a policy: how many cells take each direction (a tie counts for each of its
-// arrows) and how many have ties, and a down-sampled view whose character per block is its most
-// common arrow (equal counts: the first in bit order), '#' for walls only, '■' / 'T' for
-// terminals only and ' ' for a block without arrows.
+// arrows) and how many have ties, and a down-sampled view whose character per block shows its
+// most common set of arrows: the arrow when it is one, '*' for several tied arrows (equal
+// counts: the smaller bit mask), '#' for walls only, '■' / 'T' for terminals only and ' ' for a
+// block without arrows.
 std::string render_policy_summary(const GridShape& shape, const std::vector<std::uint16_t>& arrows,
                                   const std::string& title, const GridLimits& limits,
                                   const Style& style);

@@ -359,6 +359,7 @@ TEST(ValueSummary, AMillionCellsFitTheTerminal) {
 
 TEST(PolicySummary, AsciiGolden) {
   // 2 × 40: columns 0-19 go right, columns 20-38 tie down and right, column 39 is terminal.
+  // The counts give each tied arrow its cell; the view marks the tied blocks with '*'.
   GridShape shape{.rows = 2, .cols = 40, .kinds = {}, .labels = {}};
   shape.kinds.assign(80, CellKind::Free);
   std::vector<std::uint16_t> arrows(80, kRight);
@@ -369,12 +370,28 @@ TEST(PolicySummary, AsciiGolden) {
   const std::string expected =
       "pi: 2 x 40 grid, too large to draw in 100 columns and 200 lines: a summary\n"
       "  cells per arrow: v 38, > 78; 38 cells with tied arrows\n"
-      "  view, an arrow per block of 2 x 1 cells: the most common (a tie counts for each arrow)\n"
+      "  view, a character per block of 2 x 1 cells: its most common arrows (* several tied)\n"
       "  +----------------------------------------+\n"
-      "  |>>>>>>>>>>>>>>>>>>>>vvvvvvvvvvvvvvvvvvvT|\n"
+      "  |>>>>>>>>>>>>>>>>>>>>*******************T|\n"
       "  +----------------------------------------+";
   EXPECT_EQ(render_policy_summary(shape, arrows, "pi", {}, kAscii), expected);
   EXPECT_EQ(render_policy_grid(shape, arrows, "pi", kAscii), expected);
+}
+
+TEST(PolicySummary, MostCommonArrowSetOfABlock) {
+  // 4 × 80 in blocks of 2 × 1 (two cells each), left everywhere except in the first three blocks.
+  GridShape shape{.rows = 4, .cols = 80, .kinds = {}, .labels = {}};
+  std::vector<std::uint16_t> arrows(320, kLeft);
+  arrows[0] = kUp;               // block (0, 0): up and left once each: the smaller mask, ^
+  arrows[80 + 1] = kUp;          // block (0, 1): left and up: ^ again
+  arrows[2] = kUp | kDown;       // block (0, 2): both cells tie up and down: *
+  arrows[80 + 2] = kUp | kDown;
+  const std::vector<std::string> lines =
+      split_lines(render_policy_summary(shape, arrows, "", {}, kAscii));
+  ASSERT_EQ(lines.size(), 7u);  // heading, counts, legend, border, 2 rows, border
+  EXPECT_EQ(lines[1], "  cells per arrow: ^ 4, v 2, < 316; 2 cells with tied arrows");
+  EXPECT_EQ(lines[4].substr(0, 6), "  |^^*");
+  EXPECT_EQ(lines[5], "  |" + std::string(80, '<') + "|");
 }
 
 TEST(PolicySummary, ValuePolicyGridFallsBackToTheValueSummary) {
