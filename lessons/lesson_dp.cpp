@@ -326,8 +326,9 @@ Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double thet
               .mode = in_place ? tab::SweepMode::InPlace : tab::SweepMode::Synchronous});
     budget_spent = r.sweeps >= budget;
     sol = {std::move(r.values), std::move(r.optimal_actions),
-           fmt::format("value iteration{}: {} sweeps to max |Δ| < {:g}",
-                       in_place ? " (in place)" : "", r.sweeps, theta),
+           fmt::format("value iteration{}: {} sweeps{} max |Δ| < {:g}",
+                       in_place ? " (in place)" : "", r.sweeps,
+                       r.converged ? " to" : ", not yet", theta),
            r.converged};
   } else if (method == "policy-iteration" || method == "policy-iteration-iterative") {
     const bool iterative = method == "policy-iteration-iterative";
@@ -361,7 +362,8 @@ Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double thet
         tab::q_value_iteration(mdp, {.gamma = gamma, .theta = theta, .max_sweeps = budget});
     budget_spent = r.sweeps >= budget;
     sol = {std::move(r.values), std::move(r.optimal_actions),
-           fmt::format("Q-value iteration: {} sweeps to max |ΔQ| < {:g}", r.sweeps, theta),
+           fmt::format("Q-value iteration: {} sweeps{} max |ΔQ| < {:g}", r.sweeps,
+                       r.converged ? " to" : ", not yet", theta),
            r.converged};
   }
   if (!sol.converged) {
@@ -633,7 +635,7 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
                           : modified ? "PI modified"
                                      : "PI (evaluation sweeps)"};
     if (exact && mdp.num_states() > kExactSolveLimit) {
-      run.note = fmt::format("skipped: > {} states", kExactSolveLimit);
+      run.note = "too large";  // see the line under the table
       runs.push_back(std::move(run));
       continue;
     }
@@ -735,16 +737,17 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
   }
   c.out.table(table);
   if (pi_error) c.line("  policy iteration: " + *pi_error);
+  if (mdp.num_states() > kExactSolveLimit) {
+    c.line(fmt::format("  too large: the exact solve is skipped above {} states", kExactSolveLimit));
+  }
   if (any_budget_spent) {
     c.line(fmt::format(
         "  out of budget: stopped at the budget of {} sweeps (--budget {:g} backups / {} pairs)",
         budget, c.settings.budget, pairs));
   }
   if (!v_star_known) {
-    c.line(fmt::format(
-        "  no reference converged within the budget: max |v − v*| compares with value "
-        "iteration after {} sweeps, not with v*",
-        budget));
+    c.line("  no reference converged within the budget: max |v − v*| compares with value");
+    c.line(fmt::format("  iteration after {} sweeps, not with v*", budget));
   }
 
   // Residual curves: log10 max |Δ| per sweep.
