@@ -319,11 +319,16 @@ Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double thet
   Solution sol;
   if (method == "value-iteration" || method == "value-iteration-in-place") {
     const bool in_place = method == "value-iteration-in-place";
+    const auto bar = sweep_bar(c.out, mdp, "v*", budget);
+    tab::SweepObserver advance;
+    if (bar) advance = [&bar](const tab::SweepInfo&) { bar->advance(); };
     tab::ValueIterationResult r = tab::value_iteration(
-        mdp, {.gamma = gamma,
-              .theta = theta,
-              .max_sweeps = budget,
-              .mode = in_place ? tab::SweepMode::InPlace : tab::SweepMode::Synchronous});
+        mdp,
+        {.gamma = gamma,
+         .theta = theta,
+         .max_sweeps = budget,
+         .mode = in_place ? tab::SweepMode::InPlace : tab::SweepMode::Synchronous},
+        advance);
     budget_spent = r.sweeps >= budget;
     sol = {std::move(r.values), std::move(r.optimal_actions),
            fmt::format("value iteration{}: {} sweeps{} max |Δ| < {:g}",
@@ -701,8 +706,9 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
              modified_pi != runs.end()) {
     v_star = modified_pi->values;
   } else {
-    tab::ValueIterationResult r =
-        tab::value_iteration(mdp, {.gamma = gamma, .theta = kTightTheta, .max_sweeps = budget});
+    const auto bar = sweep_bar(c.out, mdp, "v* for the table", budget);
+    tab::ValueIterationResult r = tab::value_iteration(
+        mdp, {.gamma = gamma, .theta = kTightTheta, .max_sweeps = budget}, with_bar(bar.get(), {}));
     v_star = std::move(r.values);
     v_star_known = r.converged;
   }
