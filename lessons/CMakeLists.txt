@@ -8,16 +8,36 @@ if(NOT RL_BUILD_LESSONS)
 endif()
 
 # Every lessons/*.cpp is one lesson: lesson_dp.cpp becomes the binary lesson-dp, tour.cpp the
-# binary tour. Each registers itself with rl::cli::Registrar; all lesson bodies are linked into
-# every binary, so tour can list and run the others in-process.
+# binary tour. Each registers itself with rl::cli::Registrar. A lesson binary links its own body
+# only (small, fast links); tour links every body, so it can list and run the others in-process.
 file(GLOB lesson_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(rl_lesson_bodies OBJECT ${lesson_sources})
-target_link_libraries(rl_lesson_bodies PUBLIC rl::cli rl::text rl::mdp rl::bandits rl::tabular
-  rl::planning rl::deep)
-rl_target_warnings(rl_lesson_bodies)
-rl_target_pch(rl_lesson_bodies HEADERS <Eigen/Core>)
 
 set(RL_LESSON_NAMES "")
+set(RL_LESSON_BODIES "")
+set(pch_owner "")
+foreach(src ${lesson_sources})
+  get_filename_component(stem ${src} NAME_WE)
+  string(REPLACE "_" "-" lesson ${stem})
+  # The body: an object library, so its Registrar is always linked in.
+  set(body rl_lesson_body_${stem})
+  add_library(${body} OBJECT ${src})
+  target_link_libraries(${body} PUBLIC rl::cli rl::text rl::mdp rl::bandits rl::tabular
+    rl::planning rl::deep)
+  rl_target_warnings(${body})
+  if(RL_PCH)  # the bodies share their flags, so one PCH serves them all
+    if(pch_owner)
+      target_precompile_headers(${body} REUSE_FROM ${pch_owner})
+    else()
+      rl_target_pch(${body} HEADERS <Eigen/Core>)
+      set(pch_owner ${body})
+    endif()
+  endif()
+  list(APPEND RL_LESSON_BODIES ${body})
+  if(NOT stem STREQUAL "tour")
+    list(APPEND RL_LESSON_NAMES ${lesson})
+  endif()
+endforeach()
+
 foreach(src ${lesson_sources})
   get_filename_component(stem ${src} NAME_WE)
   string(REPLACE "_" "-" lesson ${stem})
@@ -25,12 +45,17 @@ foreach(src ${lesson_sources})
   set(RL_LESSON_NAME ${lesson})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/lesson_main.cpp.in ${main} @ONLY)
   add_executable(${lesson} ${main})
-  target_link_libraries(${lesson} PRIVATE rl_lesson_bodies)
+  if(stem STREQUAL "tour")
+    target_link_libraries(${lesson} PRIVATE ${RL_LESSON_BODIES})
+  else()
+    target_link_libraries(${lesson} PRIVATE rl_lesson_body_${stem})
+  endif()
   set_target_properties(${lesson} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   rl_target_warnings(${lesson})
-  list(APPEND RL_LESSON_NAMES ${lesson})
   install(TARGETS ${lesson} RUNTIME DESTINATION bin)
 endforeach()
+list(PREPEND RL_LESSON_NAMES tour)
 # `cmake --build --preset dev` builds this target: the libraries and the lessons, no tests.
 add_custom_target(lessons DEPENDS ${RL_LESSON_NAMES})
 set(RL_LESSON_NAMES ${RL_LESSON_NAMES} PARENT_SCOPE)
+set(RL_LESSON_BODIES ${RL_LESSON_BODIES} PARENT_SCOPE)

@@ -647,12 +647,33 @@ int run_lesson_bandits(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: Fig 2.2's average-reward curves, on 200 runs instead of 2000.
+void preview_bandits(rl::cli::Output& out) {
+  const std::vector<Agent> agents = {EpsilonGreedy(10, {.epsilon = 0.0}),
+                                     EpsilonGreedy(10, {.epsilon = 0.01}),
+                                     EpsilonGreedy(10, {.epsilon = 0.1})};
+  const ExperimentResult r =
+      run_experiment(TestbedOptions{}, agents, {.runs = 200, .steps = 1000, .seed = out.seed()});
+  const std::vector<std::string> labels = {"greedy", "ε = 0.01", "ε = 0.1"};
+  out.line(rl::text::render_line_chart(
+      series_of(r, labels, &AgentResult::reward),
+      {.title = "Average reward on the 10-armed testbed (Fig 2.2, 200 runs)",
+       .x_label = "steps",
+       .y_label = "",
+       .width = 96,
+       .height = 5,
+       .y_min = 0.0,
+       .y_max = 1.6},
+      out.style()));
+}
+
 const rl::cli::Registrar registrar{{.name = "lesson-bandits",
                                     .summary =
                                         "k-armed bandits: eps-greedy, optimism, UCB, gradient, "
                                         "parameter study, regret",
                                     .figure = "S&B Fig 2.2-2.6; course notes regret",
                                     .run = run_lesson_bandits,
-                                    .order = 10}};
+                                    .order = 10,
+                                    .preview = preview_bandits}};
 
 }  // namespace

@@ -493,11 +493,37 @@ int run_lesson_dqn(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: CartPole at the end of an episode of the random policy, and how long such
+// episodes last, the baseline that the lesson's DQN improves on.
+void preview_dqn(rl::cli::Output& out) {
+  CartPole env;
+  Rng rng = rl::make_rng(out.seed(), kRender);
+  const int episodes = 100;
+  long long total = 0;
+  std::string last_frame;
+  for (int e = 0; e < episodes; ++e) {
+    env.reset(rng);
+    for (;;) {
+      const rl::deep::ControlStep st = env.step(rl::uniform_int(rng, 2), rng);
+      if (st.terminated || st.truncated) break;
+    }
+    total += env.elapsed_steps();
+    if (e == 0) last_frame = env.render(!out.style().unicode);
+  }
+  out.print(last_frame);
+  out.line(fmt::format(
+      "  A random policy keeps the pole up for {:.1f} steps on average ({} episodes); DQN learns "
+      "to\n  hold it for the 500 steps of an episode. The lesson trains it and draws the "
+      "learning curve.",
+      static_cast<double>(total) / episodes, episodes));
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-dqn",
      .summary = "Deep Q-networks on CartPole: replay, target network, Double, Dueling, PER",
      .figure = "Mnih 2015; van Hasselt 2016 Fig 3",
      .run = run_lesson_dqn,
-     .order = 55}};
+     .order = 55,
+     .preview = preview_dqn}};
 
 }  // namespace

@@ -725,11 +725,35 @@ int run_lesson_fa(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: Fig 10.2's steps per episode on Mountain Car for two step sizes, with the
+// lesson's default tiling (one run of 100 episodes each).
+void preview_fa(rl::cli::Output& out) {
+  const Settings settings;
+  std::vector<rl::text::Series> series;
+  for (const double alpha : {0.1, 0.5}) {
+    std::vector<double> steps = steps_per_episode(
+        settings, alpha, 100, rl::derive_seed(out.seed(), kAlphaCurves), 0);
+    series.push_back({.name = fmt::format("alpha = {}/8", number(alpha * 8)),
+                      .y = std::move(steps),
+                      .x = {}});
+  }
+  out.line(rl::text::render_line_chart(
+      series,
+      {.title = "Mountain Car, tile-coded semi-gradient SARSA (Fig 10.2, one run): steps per "
+                "episode",
+       .x_label = "episode",
+       .y_label = "",
+       .width = 96,
+       .height = 5},
+      out.style()));
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-fa",
      .summary = "Function approximation: tile-coding semi-gradient SARSA on Mountain Car",
      .figure = "S&B Fig 10.1, 10.2",
      .run = run_lesson_fa,
-     .order = 50}};
+     .order = 50,
+     .preview = preview_fa}};
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "lessons/text/table.hpp"
 #include "mdp/catalogue.hpp"
 #include "mdp/gridworld_map.hpp"
+#include "mdp/gridworlds.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "mdp/policy.hpp"
 #include "mdp/rng.hpp"
@@ -319,11 +320,22 @@ int run_lesson_mdp(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: two grid problems of the catalogue as the toolkit draws any GridLayout.
+void preview_mdp(rl::cli::Output& out) {
+  const FiniteMdp lake = rl::mdp::frozen_lake();
+  const FiniteMdp cliff = rl::mdp::cliff_walking();
+  out.line(rl::text::side_by_side({layout(lake, out.style()), layout(cliff, out.style())}, 4));
+  out.line(fmt::format("  {} problems in the catalogue, from the random walk to Jack's car rental;",
+                       rl::mdp::catalogue().size()));
+  out.line("  every gridworld is a text map that you can edit (maps/*.txt)");
+}
+
 const rl::cli::Registrar registrar{
     {.name = "lesson-mdp",
      .summary = "finite MDPs: the catalogue, layouts, transition tables, trajectories and returns",
      .figure = "S&B ch. 3 (Ex. 3.5, 6.5, 6.6), FrozenLake",
      .run = run_lesson_mdp,
-     .order = 5}};
+     .order = 5,
+     .preview = preview_mdp}};
 
 }  // namespace

@@ -483,11 +483,38 @@ int run_minimax(int argc, char** argv) {
   return 0;
 }
 
+// The tour's picture: minimax's value of each first move of tic-tac-toe (every one a draw with
+// best play), and how much of the tree alpha-beta skips.
+void preview_minimax(rl::cli::Output& out) {
+  using namespace rl::planning;
+  const TicTacToe game;
+  const SearchResult full = minimax(game, game.initial_state());
+  const SearchResult ab = alpha_beta(game, game.initial_state(), {.tt_log2_size = 14});
+  std::string board = value_board(game, game.initial_state(), value_text(full.root_values),
+                                  out.style().unicode);
+  std::vector<std::string> lines = rl::text::split_lines(board);
+  const std::vector<std::string> notes = {
+      "X's first moves and their minimax values",
+      fmt::format("minimax visits {} positions;", full.stats.nodes),
+      "alpha-beta with a transposition table and",
+      fmt::format("move ordering visits {} ({:.2f}%).", ab.stats.nodes,
+                  100.0 * static_cast<double>(ab.stats.nodes) /
+                      static_cast<double>(full.stats.nodes)),
+      "",
+  };
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::string line = fmt::format("  {}    {}", lines[i], i < notes.size() ? notes[i] : "");
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out.line(line);
+  }
+}
+
 const rl::cli::Registrar registrar{{.name = "lesson-minimax",
                                     .summary = "minimax, negamax and alpha-beta on tic-tac-toe "
                                                "and Connect Four",
                                     .figure = "course lectures: minimax, alpha-beta",
                                     .run = run_minimax,
-                                    .order = 60}};
+                                    .order = 60,
+                                    .preview = preview_minimax}};
 
 }  // namespace

@@ -36,7 +36,7 @@ rl_add_test_folder(text DEPS rl::text)
 rl_add_test_folder(cli DEPS rl::cli)
 # Tests of lesson bodies (helpers in lessons/*.cpp) link every lesson.
 if(RL_BUILD_LESSONS)
-  rl_add_test_folder(lessons DEPS rl_lesson_bodies)
+  rl_add_test_folder(lessons DEPS ${RL_LESSON_BODIES})
 endif()
 
 # Every lesson runs in the suite with --quick (and once more in plain ASCII without colour).
@@ -51,6 +51,11 @@ if(RL_BUILD_LESSONS)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_input_error_before_output.cmake)
     set_tests_properties(cli.input_error_before_output.${lesson} PROPERTIES TIMEOUT 600)
   endforeach()
+  # Every demo through `tour --full`, and one through `tour LESSON` (the short walk is checked in
+  # tests/lessons/tour_test.cpp).
+  add_test(NAME smoke.tour.full COMMAND tour --full --quick --color never)
+  add_test(NAME smoke.tour.one_lesson COMMAND tour lesson-dp --color never)
+  set_tests_properties(smoke.tour.full PROPERTIES TIMEOUT 300)
   add_test(NAME cli.bad_flag_exits_2 COMMAND ${CMAKE_COMMAND} -DLESSON=$<TARGET_FILE:tour>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_usage_error.cmake)
   # A whole game of tic-tac-toe against the alpha-beta bot, moves read from stdin.
