@@ -102,6 +102,23 @@ TEST(PolicyEvaluation, ExactAndIterativeAgreeWithDenseSolveOnRandomModels) {
   }
 }
 
+TEST(IterativePolicyEvaluation, GivenSweepOrderIsUsedAsIs) {
+  // The order passed in gives the sweeps of the order the evaluation would compute itself.
+  const auto mdp = mdp::small_gridworld_4_1();
+  const TabularPolicy pi = TabularPolicy::uniform(mdp);
+  const EvaluationOptions options{.gamma = 1.0,
+                                  .mode = SweepMode::InPlace,
+                                  .order = StateOrder::BackwardFromTerminals};
+  IterativePolicyEvaluation own(mdp, pi, options);
+  IterativePolicyEvaluation given(mdp, pi, options, Values::Zero(16),
+                                  sweep_order(mdp, StateOrder::BackwardFromTerminals));
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(own.sweep(), given.sweep());
+  EXPECT_EQ(own.values(), given.values());
+  // An order that does not list every state is an error.
+  EXPECT_THROW(IterativePolicyEvaluation(mdp, pi, options, Values::Zero(16), {0, 1, 2}),
+               InvalidModel);
+}
+
 TEST(IterativePolicyEvaluation, TwoThreadsGiveIdenticalValues) {
   const auto mdp = testing::random_test_mdp(500, 4, 7, 10);
   const auto pi = testing::random_policy(mdp, 8);
