@@ -33,6 +33,9 @@ set_property(GLOBAL PROPERTY RL_INSTALLED_TARGETS "")
 # library, Eigen and fmt (about 150,000 lines), so each module compiles them once into a PCH.
 # The PCH is PRIVATE: it never reaches a project that links the installed toolkit, and every
 # source still includes what it uses (the build works with RL_PCH=OFF).
+# The release preset turns it off: at -O3, GCC 12 then reports false -Wstringop-overflow and
+# -Warray-bounds inside std::string's inlined copies (as it does not for the same code without a
+# PCH), and benchmark builds are rare enough not to need the time saved.
 option(RL_PCH "Precompile the heavy standard, Eigen and fmt headers per module" ON)
 set(RL_PCH_HEADERS
   <algorithm> <array> <cmath> <cstdint> <functional> <limits> <memory> <optional> <span>
