@@ -38,8 +38,11 @@ double sweep_synchronous(const PolicyChain& chain, double gamma, const double* v
   return delta;
 }
 
+}  // namespace
+
 // One in-place sweep in the given order: each new value is used at once by later backups.
-double sweep_in_place(const PolicyChain& chain, double gamma, double* v,
+//   v(s) ← r^π(s) + γ Σ_s' P^π(s,s') v(s')                    (S&B eq. 4.5, in place)
+double sweep_in_place(const PolicyChain& chain, double gamma, Values& v,
                       const std::vector<State>& order) {
   const int* row = chain.state_begin.data();
   const double* reward = chain.reward.data();
@@ -56,7 +59,22 @@ double sweep_in_place(const PolicyChain& chain, double gamma, double* v,
   return delta;
 }
 
-}  // namespace
+// The same update, position by position: w[i] is the value of chain.state[i].
+double sweep_in_place(const OrderedChain& chain, double gamma, double* w) {
+  const int* row = chain.row_begin.data();
+  const double* reward = chain.reward.data();
+  const double* prob = chain.prob.data();
+  const int* next = chain.next.data();
+  double delta = 0.0;
+  for (int i = 0; i < chain.size(); ++i) {
+    double expected = 0.0;  // Σ_s' P^π(s,s') v(s')
+    for (int j = row[i]; j < row[i + 1]; ++j) expected += prob[j] * w[next[j]];
+    const double value = reward[i] + gamma * expected;
+    delta = std::max(delta, std::abs(value - w[i]));
+    w[i] = value;
+  }
+  return delta;
+}
 
 void validate(const EvaluationOptions& options) {
   detail::check_gamma("EvaluationOptions", options.gamma);
@@ -194,16 +212,31 @@ IterativePolicyEvaluation::IterativePolicyEvaluation(const FiniteMdp& mdp,
   } else if (order_.size() != static_cast<std::size_t>(mdp.num_states())) {
     throw InvalidModel(fmt::format("evaluate_policy: the sweep order has {} states, expected {}",
                                    order_.size(), mdp.num_states()));
+  } else {
+    ordered_ = OrderedChain(chain_, order_);
+    w_.resize(order_.size());
   }
 }
 
 IterativePolicyEvaluation::~IterativePolicyEvaluation() = default;
 
+void IterativePolicyEvaluation::sync_values() const {
+  if (!values_stale_) return;
+  for (std::size_t i = 0; i < w_.size(); ++i) v_[ordered_.state[i]] = w_[i];
+  values_stale_ = false;
+}
+
 double IterativePolicyEvaluation::sweep() {
   const double gamma = options_.gamma;
   double delta = 0.0;
   if (options_.mode == SweepMode::InPlace) {
-    delta = sweep_in_place(chain_, gamma, v_.data(), order_);
+    // One in-place sweep (eq. 4.5) on the values in sweep order (see OrderedChain).
+    if (values_changed_) {
+      for (std::size_t i = 0; i < w_.size(); ++i) w_[i] = v_[ordered_.state[i]];
+      values_changed_ = false;
+    }
+    delta = sweep_in_place(ordered_, gamma, w_.data());
+    values_stale_ = true;
   } else if (!team_) {
     delta = sweep_synchronous(chain_, gamma, v_.data(), next_.data(), 0, chain_.num_states());
     v_.swap(next_);

@@ -61,17 +61,31 @@ class IterativePolicyEvaluation {
 
   // One sweep of eq. 4.5 over every state; returns max |v_{k+1}(s) − v_k(s)|.
   double sweep();
-  const Values& values() const { return v_; }
-  Values& values() { return v_; }
+  const Values& values() const {
+    sync_values();
+    return v_;
+  }
+  Values& values() {  // the caller may change v: the next in-place sweep starts from it
+    sync_values();
+    values_changed_ = true;
+    return v_;
+  }
   int sweeps() const { return sweeps_; }
   long long backups_per_sweep() const { return chain_.num_backups; }
 
  private:
   EvaluationOptions options_;
   PolicyChain chain_;
-  Values v_;
+  mutable Values v_;
   Values next_;               // v_{k+1} of a synchronous sweep
   std::vector<State> order_;  // in-place visiting order
+  // In place: the chain renumbered in order_, and v in that order. Between sweeps w_ holds the
+  // newest values; v_ is brought up to date only when values() is asked for.
+  OrderedChain ordered_;
+  std::vector<double> w_;
+  mutable bool values_stale_ = false;  // w_ is newer than v_
+  bool values_changed_ = true;         // v_ may differ from w_ (start, or values() handed out)
+  void sync_values() const;
   std::unique_ptr<ThreadTeam> team_;
   std::vector<int> bounds_;  // state ranges of the threads
   std::vector<PartResult> part_delta_;
@@ -87,6 +101,14 @@ EvaluationResult evaluate_policy(const FiniteMdp& mdp, const TabularPolicy& poli
 EvaluationResult evaluate_policy(const FiniteMdp& mdp, const TabularPolicy& policy,
                                  const EvaluationOptions& options, Values initial,
                                  const SweepObserver& observer = {});
+
+// One in-place sweep of eq. 4.5 over the chain in `order`, each new value used at once by later
+// backups; returns max |Δ|. The plain version, for reading and for tests.
+double sweep_in_place(const PolicyChain& chain, double gamma, Values& v,
+                      const std::vector<State>& order);
+// The same sweep on the chain renumbered in its order (OrderedChain), with w[i] the value of
+// chain.state[i]: the same values, faster. IterativePolicyEvaluation sweeps in place this way.
+double sweep_in_place(const OrderedChain& chain, double gamma, double* w);
 
 // One synchronous expected update B^π v (eq. 4.5 applied once to every state).
 Values bellman_expectation_backup(const FiniteMdp& mdp, const TabularPolicy& policy,

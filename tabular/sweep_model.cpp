@@ -67,6 +67,29 @@ PolicyChain::PolicyChain(const FiniteMdp& mdp, const TabularPolicy& policy) {
   state_begin.push_back(static_cast<int>(prob.size()));
 }
 
+OrderedChain::OrderedChain(const PolicyChain& chain, const std::vector<State>& order)
+    : state(order) {
+  const auto n = order.size();
+  std::vector<int> position(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    position[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
+  }
+  row_begin.reserve(n + 1);
+  reward.reserve(n);
+  prob.reserve(chain.prob.size());
+  next.reserve(chain.next.size());
+  for (const State s : order) {
+    row_begin.push_back(static_cast<int>(prob.size()));
+    reward.push_back(chain.reward[static_cast<std::size_t>(s)]);
+    for (int j = chain.state_begin[static_cast<std::size_t>(s)];
+         j < chain.state_begin[static_cast<std::size_t>(s) + 1]; ++j) {
+      prob.push_back(chain.prob[static_cast<std::size_t>(j)]);
+      next.push_back(position[static_cast<std::size_t>(chain.next[static_cast<std::size_t>(j)])]);
+    }
+  }
+  row_begin.push_back(static_cast<int>(prob.size()));
+}
+
 std::vector<State> sweep_order(const FiniteMdp& mdp, StateOrder order) {
   const int num_states = mdp.num_states();
   std::vector<State> states;

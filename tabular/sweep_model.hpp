@@ -53,6 +53,25 @@ struct PolicyChain {
   long long num_backups = 0;     // state-action pairs with π(a|s) > 0: the backups of one sweep
 };
 
+// A policy chain renumbered in an in-place sweep order, for speed: position i holds state
+// order[i], and each successor is given by its position, so an in-place sweep reads every array
+// front to back, and the values it reads sit close together (on a grid swept backwards from the
+// goal, in the neighbouring anti-diagonals). The branches of each state and their order are
+// those of the PolicyChain, so a sweep does the same arithmetic and gives the same values as the
+// plain in-place sweep of the chain in that order (tests/tabular/policy_evaluation_test.cpp).
+struct OrderedChain {
+  OrderedChain() = default;
+  OrderedChain(const PolicyChain& chain, const std::vector<State>& order);
+
+  int size() const { return static_cast<int>(state.size()); }
+
+  std::vector<State> state;    // per position: its state (the sweep order)
+  std::vector<int> row_begin;  // S+1: the branches of position i are [begin[i], begin[i+1])
+  std::vector<double> reward;  // per position: r^π(state[i])
+  std::vector<double> prob;    // π(a|s) p(s'|s,a)
+  std::vector<int> next;       // the position of s'
+};
+
 // The states in the given order (see StateOrder), terminal states included.
 std::vector<State> sweep_order(const FiniteMdp& mdp, StateOrder order);
 

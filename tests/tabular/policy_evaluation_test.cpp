@@ -1,6 +1,7 @@
 #include "tabular/policy_evaluation.hpp"
 
 #include <string>
+#include <utility>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include "dp_test_models.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/gridworlds.hpp"
+#include "tabular/sweep_model.hpp"
 
 namespace rl::tabular {
 namespace {
@@ -117,6 +119,32 @@ TEST(IterativePolicyEvaluation, GivenSweepOrderIsUsedAsIs) {
   // An order that does not list every state is an error.
   EXPECT_THROW(IterativePolicyEvaluation(mdp, pi, options, Values::Zero(16), {0, 1, 2}),
                InvalidModel);
+}
+
+TEST(IterativePolicyEvaluation, RenumberedSweepsEqualThePlainInPlaceSweep) {
+  // The fast in-place sweep (the chain renumbered in sweep order) against the plain loop of
+  // eq. 4.5 over the chain in that order: the same arithmetic, so the same doubles.
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const auto mdp = testing::random_test_mdp(30, 3, seed, 2);
+    const TabularPolicy pi = testing::random_policy(mdp, seed);
+    for (StateOrder order : {StateOrder::Index, StateOrder::BackwardFromTerminals}) {
+      const PolicyChain chain(mdp, pi);
+      const std::vector<State> states = sweep_order(mdp, order);
+      Values plain = Values::Zero(30);
+      IterativePolicyEvaluation fast(
+          mdp, pi, {.gamma = 0.9, .mode = SweepMode::InPlace, .order = order});
+      for (int k = 0; k < 6; ++k) {
+        const double plain_delta = sweep_in_place(chain, 0.9, plain, states);
+        EXPECT_EQ(fast.sweep(), plain_delta);
+        EXPECT_EQ(std::as_const(fast).values(), plain);
+      }
+      // Values changed between sweeps are taken up by the next sweep.
+      fast.values()[0] = 5.0;
+      plain[0] = 5.0;
+      EXPECT_EQ(fast.sweep(), sweep_in_place(chain, 0.9, plain, states));
+      EXPECT_EQ(std::as_const(fast).values(), plain);
+    }
+  }
 }
 
 TEST(IterativePolicyEvaluation, TwoThreadsGiveIdenticalValues) {
