@@ -64,6 +64,26 @@ TEST(Ucb, BoundIsEquation2_10ByHand) {
   EXPECT_EQ(equal.select(rng), 1);
 }
 
+TEST(Ucb, SelectsTheArgmaxOfTheSqrtBonusNotOfA1OverNBonus) {
+  // Arm 0: four rewards of 1.7 (Q = 1.7, N = 4); arm 1: one reward 0 (Q = 0, N = 1); arm 2: two
+  // rewards of 0.5 (Q = 0.5, N = 2). Next step t = 8, c = 2, ln 8 = 2.0794415:
+  //   arm 0: 1.7 + 2 sqrt(ln 8 / 4) = 3.1420269   (with 1/N: 1.7 + 2 sqrt(ln 8)/4 = 2.4210134)
+  //   arm 1: 0   + 2 sqrt(ln 8 / 1) = 2.8840538   (with 1/N:                        2.8840538)
+  //   arm 2: 0.5 + 2 sqrt(ln 8 / 2) = 2.5393340   (with 1/N: 0.5 + 2 sqrt(ln 8)/2 = 1.9420269)
+  // Eq. 2.10 picks arm 0; a bonus shrinking like 1/N (or c ln t / N) would pick arm 1.
+  Ucb agent(3, {.c = 2.0});
+  for (int k = 0; k < 4; ++k) agent.update(0, 1.7);
+  agent.update(1, 0.0);
+  agent.update(2, 0.5);
+  agent.update(2, 0.5);
+  ASSERT_EQ(agent.steps(), 7);
+  EXPECT_NEAR(agent.bound(0), 3.1420269, 1e-7);
+  EXPECT_NEAR(agent.bound(1), 2.8840538, 1e-7);
+  EXPECT_NEAR(agent.bound(2), 2.5393340, 1e-7);
+  Rng rng = make_rng(4);
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(agent.select(rng), 0);  // no ties: never random
+}
+
 TEST(Ucb, Ucb1IsSqrtTwo) {
   Ucb agent = Ucb::ucb1(2);
   EXPECT_EQ(agent.name(), "UCB1");
