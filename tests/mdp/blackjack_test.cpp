@@ -1,6 +1,7 @@
 // Blackjack (S&B Example 5.1): encoding, the dealer's final-sum distribution (against a brute-force
-// enumeration of card sequences), the exact model's transitions, and Monte Carlo estimates from
-// the Environment against the exact model's values for the policy "stick on 20 or 21".
+// enumeration of card sequences), the exact model's transitions, the exact model's values for the
+// policy "stick on 20 or 21" against a brute-force enumeration of the player's cards, and Monte
+// Carlo estimates from the Environment against those values.
 #include "mdp/blackjack.hpp"
 
 #include <array>
@@ -213,22 +214,47 @@ TEST(Blackjack, MonteCarloMatchesTheExactModel) {
   }
 }
 
-// Figure 5.1 (after 500,000 episodes), read coarsely: without a usable ace the values are
-// about −0.3 .. −0.7 for sums 12..19 and close to 1 at 21 (lower against a dealer's ace);
-// sticking on 20 is worth about 0.4 .. 0.8.
-TEST(Blackjack, ExactValuesLookLikeFigure51) {
+// v of "stick on 20 or 21" by brute force, independent of the model: every sequence of the
+// player's cards is played out and each hand re-scored from its hard total and whether it holds
+// an ace; sticking is scored against the dealer's final sum by enumeration (above).
+double player_by_enumeration(int hard, bool ace, const std::array<double, 6>& dealer) {
+  const int score = (ace && hard + 10 <= 21) ? hard + 10 : hard;
+  if (score > 21) return -1.0;
+  if (score >= 20) {
+    double v = dealer[5];  // the dealer busts
+    for (int k = 0; k < 5; ++k) {
+      const int d = 17 + k;
+      v += dealer[static_cast<std::size_t>(k)] * (d < score ? 1.0 : d > score ? -1.0 : 0.0);
+    }
+    return v;
+  }
+  double v = 0.0;
+  for (int c = 1; c <= 10; ++c) {
+    const double p = c == 10 ? 4.0 / 13.0 : 1.0 / 13.0;
+    v += p * player_by_enumeration(hard + c, ace || c == 1, dealer);
+  }
+  return v;
+}
+
+TEST(Blackjack, ExactValuesOfStickingOn20MatchBruteForce) {
   const FiniteMdp mdp = blackjack_model();
   const std::vector<double> v = exact_values(mdp);
   for (int d = 1; d <= 10; ++d) {
-    for (int sum = 12; sum <= 19; ++sum) {
-      const double x = v[static_cast<std::size_t>(encode(sum, d, false))];
-      EXPECT_GT(x, -0.8) << sum << " " << d;
-      EXPECT_LT(x, -0.2) << sum << " " << d;
+    const std::array<double, 6> dealer = dealer_by_enumeration(d);
+    for (int sum = 12; sum <= 21; ++sum) {
+      for (const bool usable : {false, true}) {
+        const double brute = player_by_enumeration(usable ? sum - 10 : sum, usable, dealer);
+        EXPECT_NEAR(v[static_cast<std::size_t>(encode(sum, d, usable))], brute, 1e-12)
+            << state_name(encode(sum, d, usable));
+      }
     }
-    const double twenty_one = v[static_cast<std::size_t>(encode(21, d, false))];
-    EXPECT_GT(twenty_one, d == 1 ? 0.6 : 0.85) << d;
-    EXPECT_LE(twenty_one, 1.0);
   }
+  // From the published dealer table against a 2 (17..21: 13.98, 13.49, 12.97, 12.40, 11.80 %,
+  // bust 35.36 %): sticking on 20 is worth 0.1398 + 0.1349 + 0.1297 + 0.3536 − 0.1180 = 0.6400,
+  // on 21 it is 1 − 0.1180 = 0.8820 (each entry to ±5e-5, so ±3e-4 on the sums).
+  EXPECT_NEAR(v[static_cast<std::size_t>(encode(20, 2, false))], 0.6400, 3e-4);
+  EXPECT_NEAR(v[static_cast<std::size_t>(encode(20, 2, true))], 0.6400, 3e-4);
+  EXPECT_NEAR(v[static_cast<std::size_t>(encode(21, 2, false))], 0.8820, 3e-4);
 }
 
 TEST(Blackjack, StartDistributionExcludesNaturals) {
