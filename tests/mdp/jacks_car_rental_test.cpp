@@ -255,9 +255,52 @@ TEST(JacksCarRental, PolicyIterationReproducesFigure42) {
   // the v4 plot of Figure 4.2 spans roughly 420..612 (this exact model gives 421..637).
   EXPECT_GT(v.minCoeff(), 400.0);
   EXPECT_LT(v.maxCoeff(), 700.0);
+  // Cells read off π4 in Figure 4.2: 5 out of a full location 1 into an empty location 2, cars
+  // moved back in the opposite corner, none when both are empty.
   EXPECT_EQ(policy[static_cast<std::size_t>(jacks_state(20, 0))], jacks_action(5));
   EXPECT_LT(policy[static_cast<std::size_t>(jacks_state(0, 20))], jacks_action(0));
   EXPECT_EQ(policy[static_cast<std::size_t>(jacks_state(0, 0))], jacks_action(0));
+
+  // The whole 21×21 policy, against value iteration computed here (a different algorithm on the
+  // same model), since not every cell of the printed figure can be read with certainty. Value
+  // iteration from v = 0 until a sweep changes no value by more than 1e-11: then
+  // ‖v − v*‖ ≤ 1e-11·γ/(1 − γ) ≈ 1e-10. Every cell's policy-iteration action must be the greedy
+  // action of v*; where two actions are within 1e-6 of each other (a tie up to rounding) it must
+  // be one of them.
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+  auto q_of = [&](const Eigen::VectorXd& values, State s, Action act) {
+    double q = mdp.expected_reward(s, act);
+    for (const Outcome& o : mdp.outcomes(s, act)) q += gamma * o.prob * values[o.next];
+    return q;
+  };
+  for (int sweep = 0; sweep < 1000; ++sweep) {
+    double delta = 0.0;
+    for (State s = 0; s < n; ++s) {
+      double best = -1e300;
+      for (Action act : mdp.legal_actions(s)) best = std::max(best, q_of(w, s, act));
+      delta = std::max(delta, std::abs(best - w[s]));
+      w[s] = best;
+    }
+    if (delta < 1e-11) break;
+  }
+  EXPECT_LT((w - v).cwiseAbs().maxCoeff(), 1e-8);
+  int decided = 0;
+  for (int n1 = 0; n1 <= 20; ++n1) {
+    for (int n2 = 0; n2 <= 20; ++n2) {
+      const State s = jacks_state(n1, n2);
+      double best_q = -1e300;
+      for (Action act : mdp.legal_actions(s)) best_q = std::max(best_q, q_of(w, s, act));
+      int near_best = 0;
+      for (Action act : mdp.legal_actions(s)) {
+        if (q_of(w, s, act) > best_q - 1e-6) ++near_best;
+      }
+      const Action chosen = policy[static_cast<std::size_t>(s)];
+      EXPECT_GT(q_of(w, s, chosen), best_q - 1e-6) << "n1 " << n1 << " n2 " << n2;
+      if (near_best == 1) ++decided;
+    }
+  }
+  // Almost every cell has a unique greedy action, so the check above pins the policy down.
+  EXPECT_GE(decided, 430);
 }
 
 }  // namespace
