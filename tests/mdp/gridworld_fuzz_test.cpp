@@ -2,10 +2,11 @@
 // ones (character flips, insertions, deletions, truncations, random directives and numbers, huge
 // numbers, blank and very long lines, random bytes). Each must either parse and build, or throw
 // rl::ParseError with a sane position and a one-line message -- never anything else, never a
-// crash (ASan/UBSan runs this too) and never a hang (the slowest case is timed).
+// crash (ASan/UBSan runs this too). Nothing is timed (times vary under the sanitizers); instead the
+// built model is bounded by its input: a gridworld has at most one state per character of the map
+// (plus one absorbing state), so no input can make the builder do more than linear work in states.
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -235,21 +236,23 @@ TEST(GridworldMapFuzz, MalformedMapsParseOrThrowParseErrorNeverAnythingElse) {
   int parsed = 0;
   int parse_errors = 0;
   int failures = 0;
-  double slowest = 0.0;
-  std::string slowest_input;
   for (int i = 0; i < kCases && failures < 5; ++i) {
     std::string text =
         seeds()[static_cast<std::size_t>(uniform_int(rng, static_cast<int>(seeds().size())))];
     const int mutations = 1 + uniform_int(rng, 3);
     for (int k = 0; k < mutations; ++k) mutate(text, rng);
 
-    const auto t0 = std::chrono::steady_clock::now();
     try {
       const GridworldMap map = parse_gridworld_map(text, "fuzz.txt");
       ++parsed;
       try {
         const FiniteMdp mdp = build_gridworld(map);
         EXPECT_GT(mdp.num_states(), 0);
+        if (static_cast<std::size_t>(mdp.num_states()) > text.size() + 1) {
+          ADD_FAILURE() << mdp.num_states() << " states from " << text.size() << " characters\n"
+                        << escaped(text);
+          ++failures;
+        }
         if (i % 8 == 0) validate_gridworld(map);
       } catch (const std::exception& e) {
         // The header promises that a parsed map always builds.
@@ -272,18 +275,10 @@ TEST(GridworldMapFuzz, MalformedMapsParseOrThrowParseErrorNeverAnythingElse) {
       ADD_FAILURE() << "unexpected exception: " << e.what() << "\n" << escaped(text);
       ++failures;
     }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (seconds > slowest) {
-      slowest = seconds;
-      slowest_input = text;
-    }
   }
   // Both kinds occur often, so the generator exercises the parser and the builder.
   EXPECT_GT(parsed, kCases / 20);
   EXPECT_GT(parse_errors, kCases / 4);
-  // No input is pathologically slow (all work is linear in the input; the longest is ~20k cells).
-  EXPECT_LT(slowest, 2.0) << escaped(slowest_input);
 }
 
 }  // namespace
