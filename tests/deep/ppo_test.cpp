@@ -15,6 +15,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "deep/cartpole.hpp"
@@ -234,15 +235,36 @@ TEST(Ppo, StatisticsOfAMinibatchByHand) {
 }
 
 TEST(Ppo, AdaptiveKlCoefficientFollowsTheRuleAfterARollout) {
-  Rng rng = make_rng(3);
-  PpoOptions o = tiny(false, PpoVariant::adaptive_kl);
-  o.hidden_sizes = {16};
-  Ppo ppo(o, rng);
-  const TrainingChunk chunk = ppo.train(8, rng);  // one rollout: 2 envs × 4 steps
-  EXPECT_EQ(chunk.stats.updates, 4 * 2);          // 4 epochs × 2 minibatches
-  const double beta = chunk.stats.kl_coefficient;
-  EXPECT_TRUE(beta == 0.35 || beta == 0.7 || beta == 1.4) << beta;
-  EXPECT_EQ(beta, ppo.kl_coefficient());
+  // With one minibatch per epoch and E = 2, the rule is driven by the k3 KL of the whole rollout
+  // after one Adam step (the second epoch's loss, before its step). A run with E = 1 from the
+  // same seed stops exactly there (the same shuffle, the same step), so that KL can be measured
+  // on its rollout: K = mean((r − 1) − log r). The β rule is then checked with d_targ chosen on
+  // each side of K: K > 1.5 d_targ doubles β = 0.7, K < d_targ / 1.5 halves it, else it stays.
+  auto options = [](int epochs, double kl_target) {
+    PpoOptions o = tiny(false, PpoVariant::adaptive_kl);
+    o.hidden_sizes = {16};
+    o.num_minibatches = 1;
+    o.epochs = epochs;
+    o.kl_target = kl_target;
+    o.anneal_learning_rate = false;
+    o.learning_rate = 1e-2;
+    return o;
+  };
+  Rng first_rng = make_rng(3);
+  Ppo first(options(1, 0.01), first_rng);
+  first.train(8, first_rng);  // one rollout: 2 envs × 4 steps, one minibatch step
+  ASSERT_EQ(first.collector().batch().size(), 8);
+  const double k = first.loss_and_gradients(first.collector().batch()).kl_k3;
+  ASSERT_GT(k, 1e-12);
+  for (const auto& [target, beta] : {std::pair{k / 2.0, 1.4}, std::pair{k, 0.7},
+                                     std::pair{k * 0.7, 0.7}, std::pair{k * 2.0, 0.35}}) {
+    Rng rng = make_rng(3);
+    Ppo ppo(options(2, target), rng);
+    const TrainingChunk chunk = ppo.train(8, rng);
+    EXPECT_EQ(chunk.stats.updates, 2);  // 2 epochs × 1 minibatch
+    EXPECT_EQ(chunk.stats.kl_coefficient, beta) << "K " << k << " d_targ " << target;
+    EXPECT_EQ(ppo.kl_coefficient(), beta);
+  }
 }
 
 Eigen::VectorXd all_parameters(Ppo& ppo) {
