@@ -303,21 +303,66 @@ TEST(Dqn, PolyakTargetUpdate) {
 }
 
 TEST(Dqn, PrioritizedReplayGetsTheNewTdErrors) {
-  // After each update the sampled slots have priority |δ| + ε with the δ of that update.
+  // After each update the sampled slots have priority p = |δ| + ε with the δ of that update, and
+  // the sum tree holds p^α. The agent's replay is private, so the agent is mirrored step by step:
+  // a replay of the same capacity and options stores the same transitions, draws from an equal
+  // random stream, trains a network initialised like the agent's (train_on) and sets the
+  // priorities from that batch's TD errors. The mirror's priorities are checked by hand against
+  // |δ_j| + ε; the agent then draws the same slots at every later update (and so ends with the
+  // same TD errors and weights) only if it stored the same priorities. ε = 0.25 is large against
+  // the |δ| here, so a priority without ε (or δ², or no update) changes which slots are drawn.
   DqnOptions o = tiny_options();
   o.prioritized = true;
-  o.per.epsilon = 1e-3;
-  Rng rng = make_rng(3);
-  Dqn agent(o, rng);
-  feed(agent, 8, rng);
-  EXPECT_EQ(agent.updates(), 5);  // steps 4 … 8
-  EXPECT_EQ(agent.replay_size(), 8);
-  const Eigen::VectorXd& td = agent.td_errors();
-  EXPECT_GT(td.cwiseAbs().maxCoeff(), 0.0);
+  o.per = {.alpha = 0.6, .beta_start = 0.4, .beta_steps = o.total_steps, .epsilon = 0.25};
+  Rng agent_rng = make_rng(3);
+  Rng mirror_rng = make_rng(3);
+  Dqn agent(o, agent_rng);
+  Dqn learner(o, mirror_rng);  // the same initial network; only train_on and update_target
+  PrioritizedReplay replay(o.buffer_size, 2, o.per);
+  ReplayBatch batch(2, o.batch_size);
+  Rng data = make_rng(30);
+  int updates = 0;
+  for (long long step = 1; step <= 40; ++step) {
+    const std::array<double, 2> s{uniform01(data), uniform01(data)};
+    const std::array<double, 2> next{uniform01(data), uniform01(data)};
+    const Transition t{.obs = s,
+                       .action = uniform_int(data, 2),
+                       .reward = uniform01(data),
+                       .next_obs = next,
+                       .terminated = step % 7 == 0};
+    const DqnUpdate u = agent.observe(t, agent_rng);
+    replay.add(t, o.gamma);
+    if (step >= o.learning_starts && replay.size() >= o.batch_size) {
+      replay.sample(batch, mirror_rng, annealed_beta(o.per, step));
+      learner.train_on(batch);
+      const Eigen::VectorXd td = learner.td_errors();
+      replay.update_priorities(batch.indices, td);
+      for (int j = 0; j < batch.size(); ++j) {
+        const int slot = batch.indices[static_cast<std::size_t>(j)];
+        int last = j;  // a slot drawn twice keeps the priority of its last occurrence
+        for (int k = j + 1; k < batch.size(); ++k) {
+          if (batch.indices[static_cast<std::size_t>(k)] == slot) last = k;
+        }
+        const double p = std::abs(td(last)) + 0.25;
+        EXPECT_DOUBLE_EQ(replay.priority(slot), p) << "step " << step << " slot " << slot;
+        EXPECT_NEAR(replay.tree().priority(slot), std::pow(p, 0.6), 1e-12);
+      }
+      ASSERT_TRUE(u.trained) << step;
+      ++updates;
+      EXPECT_TRUE(agent.td_errors() == td) << "step " << step << "\n"
+                                           << agent.td_errors().transpose() << "\n"
+                                           << td.transpose();
+    }
+    if (step % o.target_update_interval == 0) learner.update_target();
+  }
+  EXPECT_EQ(updates, 37);  // steps 4 … 40
+  EXPECT_EQ(agent.updates(), 37);
+  EXPECT_TRUE(agent.online().parameters() == learner.online().parameters());
   // Also runs with Double DQN, dueling and n-step together.
   o.double_dqn = true;
   o.dueling = true;
   o.n_step = 3;
+  Rng rng = make_rng(3);
   Dqn all(o, rng);
   feed(all, 30, rng);
   EXPECT_GT(all.updates(), 0);
