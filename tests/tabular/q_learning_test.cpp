@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "control_test_models.hpp"
+#include "mdp/finite_mdp.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "tabular/episode_loop.hpp"
 #include "tabular/q_value_iteration.hpp"
@@ -77,15 +78,54 @@ TEST(QLearning, ConvergesToQStarWithDecayingStepSizes) {
   EXPECT_LT(late, early / 10.0);
 }
 
+// Three actions; state 0 allows only {0, 2}, state 1 only {1}; state 2 is terminal.
+mdp::FiniteMdp partly_legal_mdp() {
+  mdp::MdpBuilder b(3, 3);
+  b.add_transition(0, 0, 1.0, 1, 1.0);
+  b.add_transition(0, 2, 1.0, 1, 0.0);
+  b.add_transition(1, 1, 1.0, 2, 0.0);
+  b.set_terminal(2).set_start(0);
+  return b.build();
+}
+
 TEST(QLearning, ActsOnlyWithLegalActions) {
-  const mdp::FiniteMdp mdp = testing::small_deterministic_mdp();
+  // Every illegal entry is set far above the legal ones, so acting or bootstrapping over all
+  // columns would pick it.
+  const mdp::FiniteMdp mdp = partly_legal_mdp();
   mdp::MdpEnvironment env(mdp);
-  QLearning agent(env, {.epsilon = 1.0});
+  auto poisoned = [&](double epsilon) {
+    QLearning agent(env, {.alpha = 0.5, .gamma = 0.9, .epsilon = epsilon, .initial_q = 10.0});
+    agent.set_q(0, 1, 100.0);  // illegal in 0
+    agent.set_q(1, 0, 100.0);  // illegal in 1
+    agent.set_q(1, 2, 100.0);  // illegal in 1
+    agent.set_q(1, 1, 3.0);    // the only legal action of 1
+    return agent;
+  };
   Rng rng = make_rng(1);
-  for (int i = 0; i < 100; ++i) {
-    const Action a = agent.act(i % 4, rng);
-    EXPECT_TRUE(a == 0 || a == 1);
+  // ε = 1: uniform over the legal actions {0, 2} of state 0, always 1 in state 1.
+  const QLearning random = poisoned(1.0);
+  int zeros = 0, twos = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Action a = random.act(0, rng);
+    ASSERT_TRUE(a == 0 || a == 2) << a;
+    (a == 0 ? zeros : twos) += 1;
+    ASSERT_EQ(random.act(1, rng), 1);
   }
+  EXPECT_GT(zeros, 50);  // Binomial(200, 1/2): 50 is 7 standard deviations below the mean
+  EXPECT_GT(twos, 50);
+  // ε = 0, Q(0,·) = (10, 100, 20): greedy over the legal actions is 2; in state 1 it is 1.
+  QLearning greedy = poisoned(0.0);
+  greedy.set_q(0, 2, 20.0);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(greedy.act(0, rng), 2);
+    EXPECT_EQ(greedy.act(1, rng), 1);
+  }
+  // The max of eq. 6.8 is over the legal actions of S′ = 1 only: target = 1 + 0.9·3 = 3.7,
+  // δ = 3.7 − 10 = −6.3, Q(0,0) = 10 + 0.5·(−6.3) = 6.85 (over all columns it would be 91).
+  const Update u = greedy.update({0, 0, 1.0, 1, false, false});
+  EXPECT_DOUBLE_EQ(u.bootstrap, 3.0);
+  EXPECT_DOUBLE_EQ(u.target, 3.7);
+  EXPECT_DOUBLE_EQ(greedy.q()(0, 0), 6.85);
 }
 
 TEST(QLearning, RejectsBadOptions) {
