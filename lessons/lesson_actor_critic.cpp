@@ -318,8 +318,8 @@ void preview_actor_critic(rl::cli::Output& out) {
     std::span<const double> obs = env.reset(rng);
     for (;;) {
       if (e == 0) height.push_back(obs[0]);
-      const double torque = env.action_low(0) + (env.action_high(0) - env.action_low(0)) *
-                                                    rl::uniform01(rng);
+      const double torque =
+          env.action_low(0) + (env.action_high(0) - env.action_low(0)) * rl::uniform01(rng);
       const rl::deep::ControlStep st = env.step_torque(torque);
       total += st.reward;
       obs = st.observation;
@@ -333,8 +333,8 @@ void preview_actor_critic(rl::cli::Output& out) {
   out.line(fmt::format(
       "  Random torques earn a mean return of {:.0f} per episode ({} episodes); DDPG, TD3 and SAC",
       total / episodes, episodes));
-  out.line(fmt::format("  learn to swing the pendulum up and hold it there, above {:.0f}.",
-                       kThreshold));
+  out.line(
+      fmt::format("  learn to swing the pendulum up and hold it there, above {:.0f}.", kThreshold));
 }
 
 const rl::cli::Registrar registrar{

@@ -285,12 +285,12 @@ void print_q(rl::cli::Output& out, const FiniteMdp& mdp, const ActionValues& q,
   const int precision = v.cwiseAbs().maxCoeff() >= 10.0 ? 0 : 1;
   const std::vector<std::uint16_t> arrows = learned_arrows(mdp, q);
   out.grid_csv("greedy w.r.t. Q, " + what, rl::cli::policy_cells(mdp, arrows));
-  print_blocks(
-      out, {out.value_grid_block(shape, rl::cli::values_on_grid(mdp, v),
-                                 {.title = "max_a Q(s,a), " + what, .precision = precision},
-                                 rl::cli::value_cells(mdp, v)),
-            rl::text::render_policy_grid(shape, arrows, "greedy w.r.t. Q (blank: all tie)",
-                                         out.style())});
+  print_blocks(out,
+               {out.value_grid_block(shape, rl::cli::values_on_grid(mdp, v),
+                                     {.title = "max_a Q(s,a), " + what, .precision = precision},
+                                     rl::cli::value_cells(mdp, v)),
+                rl::text::render_policy_grid(shape, arrows, "greedy w.r.t. Q (blank: all tie)",
+                                             out.style())});
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -457,8 +457,13 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
   // One row per run for the CSV: each run's rewards and its final greedy path.
   rl::text::Table per_run;
   per_run.title = "Figure 6.4: each run";
-  per_run.columns = {"method", "run", "mean sum of rewards", "mean of the last 100",
-                     "greedy path reaches G", "greedy path steps", "greedy path return"};
+  per_run.columns = {"method",
+                     "run",
+                     "mean sum of rewards",
+                     "mean of the last 100",
+                     "greedy path reaches G",
+                     "greedy path steps",
+                     "greedy path return"};
   rl::text::Table table;
   table.title = "Sum of rewards per episode (mean over runs)";
   table.row_label_header = "method";
@@ -503,14 +508,15 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
          common != nullptr ? fmt::format("{} (most common)", common->states.size())
                            : std::string("-")});
   }
-  out.chart(series, {.title = "Figure 6.4: sum of rewards during episode (mean over runs, "
-                              "smoothed over 10 episodes)",
-                     .x_label = "episodes",
-                     .y_label = "",
-                     .width = 96,
-                     .height = 14,
-                     .y_min = -100.0,
-                     .y_max = 0.0},
+  out.chart(series,
+            {.title = "Figure 6.4: sum of rewards during episode (mean over runs, "
+                      "smoothed over 10 episodes)",
+             .x_label = "episodes",
+             .y_label = "",
+             .width = 96,
+             .height = 14,
+             .y_min = -100.0,
+             .y_max = 0.0},
             unsmoothed);
   out.table(table);
   out.csv(per_run.title, rl::text::to_csv(per_run));
@@ -853,13 +859,15 @@ void preview_control(rl::cli::Output& out) {
   ActionValues q_q = sarsa_q;
   for (int r = 0; r < runs; ++r) {
     sarsa_q += cliff_run<rl::tabular::Sarsa>(
-                   mdp, rl::tabular::SarsaOptions{.alpha = 0.5, .gamma = 1.0, .epsilon = 0.1},
-                   500, rl::derive_seed(base, 0), r)
-                   .q / runs;
+                   mdp, rl::tabular::SarsaOptions{.alpha = 0.5, .gamma = 1.0, .epsilon = 0.1}, 500,
+                   rl::derive_seed(base, 0), r)
+                   .q /
+               runs;
     q_q += cliff_run<rl::tabular::QLearning>(
                mdp, rl::tabular::QLearningOptions{.alpha = 0.5, .gamma = 1.0, .epsilon = 0.1}, 500,
                rl::derive_seed(base, 1), r)
-               .q / runs;
+               .q /
+           runs;
   }
   const Path sarsa_path = greedy_path(mdp, sarsa_q, 1, kMaxCliffPath);
   const Path q_path = greedy_path(mdp, q_q, 1, kMaxCliffPath);
@@ -891,10 +899,10 @@ void preview_control(rl::cli::Output& out) {
     }
     return text + "  " + path_summary(path, kMaxCliffPath);
   };
-  out.line(rl::text::side_by_side(
-      {picture(sarsa_path, "SARSA learns the safe path (mean Q of 10 runs)"),
-       picture(q_path, "Q-learning the optimal one, along the cliff")},
-      6));
+  out.line(
+      rl::text::side_by_side({picture(sarsa_path, "SARSA learns the safe path (mean Q of 10 runs)"),
+                              picture(q_path, "Q-learning the optimal one, along the cliff")},
+                             6));
 }
 
 const rl::cli::Registrar registrar{

@@ -330,11 +330,11 @@ Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double thet
          .mode = in_place ? tab::SweepMode::InPlace : tab::SweepMode::Synchronous},
         advance);
     budget_spent = r.sweeps >= budget;
-    sol = {std::move(r.values), std::move(r.optimal_actions),
-           fmt::format("value iteration{}: {} sweeps{} max |Δ| < {:g}",
-                       in_place ? " (in place)" : "", r.sweeps,
-                       r.converged ? " to" : ", not yet", theta),
-           r.converged};
+    sol = {
+        std::move(r.values), std::move(r.optimal_actions),
+        fmt::format("value iteration{}: {} sweeps{} max |Δ| < {:g}", in_place ? " (in place)" : "",
+                    r.sweeps, r.converged ? " to" : ", not yet", theta),
+        r.converged};
   } else if (method == "policy-iteration" || method == "policy-iteration-iterative") {
     const bool iterative = method == "policy-iteration-iterative";
     tab::PolicyIterationResult r = tab::policy_iteration(
@@ -381,9 +381,8 @@ Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double thet
 // v* and π*: on the grid when the MDP has one, otherwise as a table.
 void print_optimal(const Context& c, const FiniteMdp& mdp, const Solution& sol, int precision) {
   if (mdp.grid() && arrows_drawable(mdp)) {
-    print_blocks(c,
-                 {value_grid(mdp, sol.values, "v*", precision, c.out),
-                  arrow_grid(mdp, sol.optimal_actions, "π* (all optimal actions)", c.out)});
+    print_blocks(c, {value_grid(mdp, sol.values, "v*", precision, c.out),
+                     arrow_grid(mdp, sol.optimal_actions, "π* (all optimal actions)", c.out)});
     return;
   }
   if (mdp.grid()) print_blocks(c, {value_grid(mdp, sol.values, "v*", precision, c.out)});
@@ -469,8 +468,7 @@ void section_evaluation(const Context& c, const FiniteMdp& mdp, double gamma, bo
       c.line();
     }
   } else if (mdp.grid()) {
-    print_blocks(
-        c, {value_grid(mdp, snapshots.back().values, snapshots.back().title, 1, c.out)});
+    print_blocks(c, {value_grid(mdp, snapshots.back().values, snapshots.back().title, 1, c.out)});
   }
 
   // The exact solve and the sweep counts of both sweep modes.
@@ -647,14 +645,13 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
     try {
       const auto start = Clock::now();
       const auto bar = exact ? nullptr : sweep_bar(c.out, mdp, run.short_name, budget);
-      tab::PolicyIterationResult r = tab::policy_iteration(
-          mdp,
-          {.gamma = gamma,
-           .evaluation = evaluation,
-           .theta = std::min(theta, 1e-8),
-           .max_sweeps = budget,
-           .max_total_sweeps = budget},
-          {}, with_bar(bar.get(), {}));
+      tab::PolicyIterationResult r = tab::policy_iteration(mdp,
+                                                           {.gamma = gamma,
+                                                            .evaluation = evaluation,
+                                                            .theta = std::min(theta, 1e-8),
+                                                            .max_sweeps = budget,
+                                                            .max_total_sweeps = budget},
+                                                           {}, with_bar(bar.get(), {}));
       run.ms = ms_since(start);
       run.iterations = r.iterations;
       for (int s : r.sweeps_per_iteration) run.sweeps += s;
@@ -694,9 +691,8 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
   Values v_star;
   ActionSets best;
   auto converged_run = [&](const std::string& method) {
-    return std::find_if(runs.begin(), runs.end(), [&](const Run& run) {
-      return run.method == method && run.converged;
-    });
+    return std::find_if(runs.begin(), runs.end(),
+                        [&](const Run& run) { return run.method == method && run.converged; });
   };
   bool v_star_known = true;
   if (const auto exact_pi = converged_run("policy iteration, exact solve");
@@ -735,16 +731,17 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
     const std::string verdict = run.converged      ? (optimal ? "yes" : "no")
                                 : run.budget_spent ? "out of budget"
                                                    : "not converged";
-    table.add_row(c.t(run.method),
-                  {static_cast<double>(run.iterations), static_cast<double>(run.sweeps),
-                   static_cast<double>(run.backups), run.ms,
-                   fmt::format("{:.1e}", (run.values - v_star).lpNorm<Eigen::Infinity>()),
-                   verdict});
+    table.add_row(
+        c.t(run.method),
+        {static_cast<double>(run.iterations), static_cast<double>(run.sweeps),
+         static_cast<double>(run.backups), run.ms,
+         fmt::format("{:.1e}", (run.values - v_star).lpNorm<Eigen::Infinity>()), verdict});
   }
   c.out.table(table);
   if (pi_error) c.line("  policy iteration: " + *pi_error);
   if (mdp.num_states() > kExactSolveLimit) {
-    c.line(fmt::format("  too large: the exact solve is skipped above {} states", kExactSolveLimit));
+    c.line(
+        fmt::format("  too large: the exact solve is skipped above {} states", kExactSolveLimit));
   }
   if (any_budget_spent) {
     c.line(fmt::format(

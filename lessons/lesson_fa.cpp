@@ -731,11 +731,10 @@ void preview_fa(rl::cli::Output& out) {
   const Settings settings;
   std::vector<rl::text::Series> series;
   for (const double alpha : {0.1, 0.5}) {
-    std::vector<double> steps = steps_per_episode(
-        settings, alpha, 100, rl::derive_seed(out.seed(), kAlphaCurves), 0);
-    series.push_back({.name = fmt::format("alpha = {}/8", number(alpha * 8)),
-                      .y = std::move(steps),
-                      .x = {}});
+    std::vector<double> steps =
+        steps_per_episode(settings, alpha, 100, rl::derive_seed(out.seed(), kAlphaCurves), 0);
+    series.push_back(
+        {.name = fmt::format("alpha = {}/8", number(alpha * 8)), .y = std::move(steps), .x = {}});
   }
   out.line(rl::text::render_line_chart(
       series,

@@ -171,8 +171,13 @@ std::string hand_grid(const std::string& title, bool usable,
 // A panel's cells for the CSV: row 0 is the player's sum 21, row 9 the sum 12; column 0 the
 // dealer's ace, column 9 a ten; the state is the hand's state number.
 rl::text::GridCsv hand_cells(bool usable) {
-  rl::text::GridCsv grid{.rows = 10, .cols = 10, .states = {}, .values = {}, .actions = {},
-                         .probabilities = {}, .arrows = {}};
+  rl::text::GridCsv grid{.rows = 10,
+                         .cols = 10,
+                         .states = {},
+                         .values = {},
+                         .actions = {},
+                         .probabilities = {},
+                         .arrows = {}};
   for (int sum = 21; sum >= 12; --sum) {
     for (int d = 1; d <= 10; ++d) grid.states.push_back(bj::encode(sum, d, usable));
   }
@@ -344,11 +349,11 @@ void print_figure_5_1(rl::cli::Output& out, const Blackjack& bjk, const Settings
     const Values& v = games == early_games ? early : mc.v();
     for (const bool usable : {true, false}) {
       print_blocks(
-          out, {value_grid(out,
-                           fmt::format("{}: MC after {}", panel_name(usable), with_commas(games)),
-                           usable, v),
-                value_grid(out, say(fmt::format("{}: exact v_π", panel_name(usable))), usable,
-                           bjk.v_stick20)});
+          out,
+          {value_grid(out, fmt::format("{}: MC after {}", panel_name(usable), with_commas(games)),
+                      usable, v),
+           value_grid(out, say(fmt::format("{}: exact v_π", panel_name(usable))), usable,
+                      bjk.v_stick20)});
     }
     const Error err = error_over_hands(v, bjk.v_stick20);
     say.line(fmt::format("  after {} games: RMS error {:.3f}, largest {:.3f} (over the 200 states)",
@@ -444,17 +449,16 @@ void print_figure_5_2(rl::cli::Output& out, const Blackjack& bjk, const Settings
                     [&](State x) { return es.policy[static_cast<std::size_t>(x)]; });
     hand_policy_csv(out, say(fmt::format("{}: π* (value iteration)", name)), usable,
                     [&](State x) { return optimal[x].front(); });
-    print_blocks(out,
-                 {hand_grid(say(fmt::format("{}: π from MC ES", name)), usable,
-                            [&](State x) {
-                              const Action a = es.policy[static_cast<std::size_t>(x)];
-                              return letter(a) + (optimal.contains(x, a) ? " " : "*");
-                            }),
-                  hand_grid(say(fmt::format("{}: π* (value iteration)", name)), usable,
-                            [&](State x) { return letter(optimal[x].front()) + " "; }),
-                  value_grid(out, say(fmt::format("{}: max_a Q, MC ES", name)), usable, es.v),
-                  value_grid(out, say(fmt::format("{}: exact v*", name)), usable,
-                             bjk.optimal.values)});
+    print_blocks(
+        out, {hand_grid(say(fmt::format("{}: π from MC ES", name)), usable,
+                        [&](State x) {
+                          const Action a = es.policy[static_cast<std::size_t>(x)];
+                          return letter(a) + (optimal.contains(x, a) ? " " : "*");
+                        }),
+              hand_grid(say(fmt::format("{}: π* (value iteration)", name)), usable,
+                        [&](State x) { return letter(optimal[x].front()) + " "; }),
+              value_grid(out, say(fmt::format("{}: max_a Q, MC ES", name)), usable, es.v),
+              value_grid(out, say(fmt::format("{}: exact v*", name)), usable, bjk.optimal.values)});
   }
   const Error err = error_over_hands(es.v, bjk.optimal.values);
   say.line(fmt::format("  MC ES chose the optimal action in {} of the 200 states.", agree));

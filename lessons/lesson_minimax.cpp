@@ -490,16 +490,16 @@ void preview_minimax(rl::cli::Output& out) {
   const TicTacToe game;
   const SearchResult full = minimax(game, game.initial_state());
   const SearchResult ab = alpha_beta(game, game.initial_state(), {.tt_log2_size = 14});
-  std::string board = value_board(game, game.initial_state(), value_text(full.root_values),
-                                  out.style().unicode);
+  std::string board =
+      value_board(game, game.initial_state(), value_text(full.root_values), out.style().unicode);
   std::vector<std::string> lines = rl::text::split_lines(board);
   const std::vector<std::string> notes = {
       "X's first moves and their minimax values",
       fmt::format("minimax visits {} positions;", full.stats.nodes),
       "alpha-beta with a transposition table and",
-      fmt::format("move ordering visits {} ({:.2f}%).", ab.stats.nodes,
-                  100.0 * static_cast<double>(ab.stats.nodes) /
-                      static_cast<double>(full.stats.nodes)),
+      fmt::format(
+          "move ordering visits {} ({:.2f}%).", ab.stats.nodes,
+          100.0 * static_cast<double>(ab.stats.nodes) / static_cast<double>(full.stats.nodes)),
       "",
   };
   for (std::size_t i = 0; i < lines.size(); ++i) {

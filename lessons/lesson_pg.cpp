@@ -137,13 +137,14 @@ void print_corridor(rl::cli::Output& out, const Settings& s) {
       unsmoothed.push_back({.name = c.label, .y = c.mean_return, .x = {}});
     }
     series.push_back({.name = "v* = -11.66", .y = optimum, .x = {}});
-    out.chart(series, {.title = "Total reward per episode (moving average of 10)",
-                       .x_label = "episode",
-                       .y_label = "G0",
-                       .width = 96,
-                       .height = 14,
-                       .y_min = -90.0,
-                       .y_max = -10.0},
+    out.chart(series,
+              {.title = "Total reward per episode (moving average of 10)",
+               .x_label = "episode",
+               .y_label = "G0",
+               .width = 96,
+               .height = 14,
+               .y_min = -90.0,
+               .y_max = -10.0},
               unsmoothed);
   }
   out.line(fmt::format("  both figures: {} episodes in {:.2f} s", 5 * episodes * runs, seconds));
@@ -378,15 +379,16 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
     curves.push_back(rl::cli::training_curve(r.name, r.result, 20));
     unsmoothed.push_back(rl::cli::training_curve(r.name, r.result, 1));
   }
-  out.chart(curves, {.title = "Learning curves: return of the training episodes (moving average "
-                              "of 20) against environment steps",
-                     .x_label = "steps (log scale)",
-                     .y_label = "return",
-                     .width = 96,
-                     .height = 16,
-                     .log_x = true,
-                     .y_min = 0.0,
-                     .y_max = 500.0},
+  out.chart(curves,
+            {.title = "Learning curves: return of the training episodes (moving average "
+                      "of 20) against environment steps",
+             .x_label = "steps (log scale)",
+             .y_label = "return",
+             .width = 96,
+             .height = 16,
+             .log_x = true,
+             .y_min = 0.0,
+             .y_max = 500.0},
             unsmoothed);
   out.table(rl::cli::comparison_table(seeds > 1
                                           ? "On-policy methods on CartPole-v1 (the first seed)"

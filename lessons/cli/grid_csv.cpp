@@ -9,8 +9,13 @@ text::GridCsv grid_cells(const mdp::FiniteMdp& mdp) {
     throw InvalidModel("the MDP '" + mdp.name() + "' has no grid layout to draw");
   }
   const mdp::GridLayout& layout = *mdp.grid();
-  text::GridCsv grid{.rows = layout.rows, .cols = layout.cols, .states = {}, .values = {},
-                     .actions = {}, .probabilities = {}, .arrows = {}};
+  text::GridCsv grid{.rows = layout.rows,
+                     .cols = layout.cols,
+                     .states = {},
+                     .values = {},
+                     .actions = {},
+                     .probabilities = {},
+                     .arrows = {}};
   const std::size_t cells = static_cast<std::size_t>(layout.rows * layout.cols);
   for (std::size_t cell = 0; cell < cells; ++cell) {
     const State s = cell < layout.cell_state.size() ? layout.cell_state[cell] : -1;
