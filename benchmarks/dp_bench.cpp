@@ -159,13 +159,9 @@ EvaluationMethod evaluation_method(long long arg) {
   return arg == 1 ? EvaluationMethod::Iterative : EvaluationMethod::Modified;
 }
 
-void BM_PolicyIterationSolve_Grid(benchmark::State& state) {
-  const FiniteMdp& mdp = gridworld(static_cast<int>(state.range(0)));
-  const rl::tabular::PolicyIterationOptions options{.gamma = kGamma,
-                                                    .evaluation = evaluation_method(state.range(1)),
-                                                    .theta = kTolerance,
-                                                    .mode = SweepMode::InPlace,
-                                                    .order = StateOrder::BackwardFromTerminals};
+// Times policy_iteration(mdp, options) and reports its iterations and evaluation sweeps.
+void solve_by_policy_iteration(benchmark::State& state, const FiniteMdp& mdp,
+                               const rl::tabular::PolicyIterationOptions& options) {
   int iterations = 0;
   int sweeps = 0;
   for (auto _ : state) {
@@ -177,6 +173,16 @@ void BM_PolicyIterationSolve_Grid(benchmark::State& state) {
   }
   state.counters["iterations"] = iterations;
   state.counters["sweeps"] = sweeps;
+}
+
+void BM_PolicyIterationSolve_Grid(benchmark::State& state) {
+  const FiniteMdp& mdp = gridworld(static_cast<int>(state.range(0)));
+  const rl::tabular::PolicyIterationOptions options{.gamma = kGamma,
+                                                    .evaluation = evaluation_method(state.range(1)),
+                                                    .theta = kTolerance,
+                                                    .mode = SweepMode::InPlace,
+                                                    .order = StateOrder::BackwardFromTerminals};
+  solve_by_policy_iteration(state, mdp, options);
 }
 BENCHMARK(BM_PolicyIterationSolve_Grid)
     ->ArgNames({"N", "evaluation"})
@@ -194,7 +200,11 @@ void BM_BuildOpenGridworld(benchmark::State& state) {
     benchmark::DoNotOptimize(mdp.num_outcomes());
   }
 }
-BENCHMARK(BM_BuildOpenGridworld)->ArgNames({"N"})->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildOpenGridworld)
+    ->ArgNames({"N"})
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond);
 
 // Modified policy iteration at γ = 1 (where a full evaluation of the random policy mixes very
 // slowly), in place backwards from the goal, θ = 1e-4 as the lesson's comparison.
@@ -205,17 +215,7 @@ void BM_ModifiedPolicyIterationGamma1_Grid(benchmark::State& state) {
                                                     .theta = 1e-4,
                                                     .mode = SweepMode::InPlace,
                                                     .order = StateOrder::BackwardFromTerminals};
-  int iterations = 0;
-  int sweeps = 0;
-  for (auto _ : state) {
-    const rl::tabular::PolicyIterationResult r = rl::tabular::policy_iteration(mdp, options);
-    iterations = r.iterations;
-    sweeps = 0;
-    for (int s : r.sweeps_per_iteration) sweeps += s;
-    if (!r.converged) state.SkipWithError("policy iteration did not converge");
-  }
-  state.counters["iterations"] = iterations;
-  state.counters["sweeps"] = sweeps;
+  solve_by_policy_iteration(state, mdp, options);
 }
 BENCHMARK(BM_ModifiedPolicyIterationGamma1_Grid)
     ->ArgNames({"N"})

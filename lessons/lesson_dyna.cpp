@@ -288,6 +288,44 @@ std::vector<int> figure_8_2_planning(const Settings& s) {
   return {0, s.planning_steps};
 }
 
+// Steps per episode of Dyna-Q, the mean over `runs` runs (run r of curve n draws from the stream
+// of n planning steps), and how many episodes were cut at max_steps.
+struct StepsCurve {
+  std::vector<double> mean;
+  int truncated = 0;
+};
+
+StepsCurve steps_per_episode(const rl::cli::Output& out, const FiniteMdp& mdp,
+                             const rl::tabular::DynaQOptions& options, int runs, int episodes,
+                             int max_steps, int threads) {
+  std::vector<int> truncated_per_run(static_cast<std::size_t>(runs), 0);
+  StepsCurve c;
+  c.mean = mean_over_runs(runs, episodes, threads, [&](int r, std::vector<double>& steps) {
+    MdpEnvironment env(mdp);
+    Rng rng =
+        run_rng(out, kStepsPerEpisode + static_cast<std::uint64_t>(options.planning_steps), r);
+    DynaQ agent(env, options);
+    for (int e = 0; e < episodes; ++e) {
+      const rl::tabular::EpisodeStats stats =
+          rl::tabular::run_episode(env, agent, rng, {.max_steps = max_steps});
+      steps[static_cast<std::size_t>(e)] = stats.steps;
+      if (stats.truncated) ++truncated_per_run[static_cast<std::size_t>(r)];
+    }
+  });
+  for (const int t : truncated_per_run) c.truncated += t;
+  return c;
+}
+
+// A steps-per-episode curve from episode 2 on, as the book draws Figure 8.2.
+rl::text::Series from_episode_2(const std::string& name, const std::vector<double>& curve) {
+  rl::text::Series line{.name = name, .y = {}, .x = {}};
+  for (std::size_t e = 1; e < curve.size(); ++e) {
+    line.x.push_back(static_cast<double>(e + 1));
+    line.y.push_back(curve[e]);
+  }
+  return line;
+}
+
 void print_steps_per_episode(rl::cli::Output& out, const Problem& p, const Settings& s,
                              double alpha) {
   const std::vector<int> ns = figure_8_2_planning(s);
@@ -315,35 +353,17 @@ void print_steps_per_episode(rl::cli::Output& out, const Problem& p, const Setti
 
   std::vector<std::vector<double>> curves;
   int truncated = 0;
-  std::vector<int> truncated_per_run(static_cast<std::size_t>(s.runs) * ns.size(), 0);
-  for (std::size_t k = 0; k < ns.size(); ++k) {
-    curves.push_back(
-        mean_over_runs(s.runs, s.episodes, s.threads, [&](int r, std::vector<double>& steps) {
-          MdpEnvironment env(p.mdp);
-          Rng rng = run_rng(out, kStepsPerEpisode + static_cast<std::uint64_t>(ns[k]), r);
-          DynaQ agent(
-              env,
-              {.alpha = alpha, .gamma = p.gamma, .epsilon = s.epsilon, .planning_steps = ns[k]});
-          for (int e = 0; e < s.episodes; ++e) {
-            const rl::tabular::EpisodeStats stats =
-                rl::tabular::run_episode(env, agent, rng, {.max_steps = p.max_steps});
-            steps[static_cast<std::size_t>(e)] = stats.steps;
-            if (stats.truncated)
-              ++truncated_per_run[k * static_cast<std::size_t>(s.runs) +
-                                  static_cast<std::size_t>(r)];
-          }
-        }));
+  for (const int n : ns) {
+    const StepsCurve c = steps_per_episode(
+        out, p.mdp, {.alpha = alpha, .gamma = p.gamma, .epsilon = s.epsilon, .planning_steps = n},
+        s.runs, s.episodes, p.max_steps, s.threads);
+    curves.push_back(c.mean);
+    truncated += c.truncated;
   }
-  for (const int t : truncated_per_run) truncated += t;
 
   std::vector<rl::text::Series> series;
   for (std::size_t k = 0; k < ns.size(); ++k) {
-    rl::text::Series line{.name = fmt::format("{} planning steps", ns[k]), .y = {}, .x = {}};
-    for (int e = 1; e < s.episodes; ++e) {  // from episode 2, as in the book
-      line.x.push_back(e + 1);
-      line.y.push_back(curves[k][static_cast<std::size_t>(e)]);
-    }
-    series.push_back(std::move(line));
+    series.push_back(from_episode_2(fmt::format("{} planning steps", ns[k]), curves[k]));
   }
   if (s.episodes >= 2) {
     out.chart(series, {.title = fmt::format("Steps per episode (episodes 2-{}, mean of {} runs)",
@@ -423,16 +443,14 @@ void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, d
   };
   const rl::text::GridShape shape = rl::cli::grid_shape(p.mdp);
   auto policies = [&](int episode, int steps0, int stepsn) {
-    print_blocks(
-        out,
-        {out.policy_grid_block(
-             shape, policy_arrows(p.mdp, plain.q()),
-             fmt::format("n = 0 after episode {} ({} steps)", episode, steps0),
-             rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, plain.q()))),
-         out.policy_grid_block(
-             shape, policy_arrows(p.mdp, planner.q()),
-             fmt::format("n = {} after episode {} ({} steps)", n, episode, stepsn),
-             rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, planner.q())))});
+    print_blocks(out, {out.policy_grid_block(
+                           shape, policy_arrows(p.mdp, plain.q()),
+                           fmt::format("n = 0 after episode {} ({} steps)", episode, steps0),
+                           rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, plain.q()))),
+                       out.policy_grid_block(
+                           shape, policy_arrows(p.mdp, planner.q()),
+                           fmt::format("n = {} after episode {} ({} steps)", n, episode, stepsn),
+                           rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, planner.q())))});
   };
   for (int e = 1; e <= s.episodes; ++e) {
     tracing = out.trace() && e <= shown;
@@ -458,9 +476,9 @@ void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, d
   const std::vector<double> values =
       rl::cli::values_on_grid(p.mdp, state_values(p.mdp, planner.q()));
   const std::vector<std::uint16_t> arrows = policy_arrows(p.mdp, planner.q());
-  out.grid_csv(fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n,
-                           s.episodes),
-               rl::cli::value_policy_cells(p.mdp, state_values(p.mdp, planner.q()), arrows));
+  out.grid_csv(
+      fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n, s.episodes),
+      rl::cli::value_policy_cells(p.mdp, state_values(p.mdp, planner.q()), arrows));
   std::string picture;
   for (int precision = 3; precision >= 0; --precision) {
     picture = rl::text::render_value_policy_grid(
@@ -867,26 +885,12 @@ int run_lesson_dyna(int argc, char** argv) {
 // steps (20 runs instead of 30).
 void preview_dyna(rl::cli::Output& out) {
   const FiniteMdp maze = rl::mdp::dyna_maze();
-  const int runs = 20;
-  const int episodes = 50;
   std::vector<rl::text::Series> series;
   for (const int n : {0, 5, 50}) {
-    const std::vector<double> curve =
-        mean_over_runs(runs, episodes, 2, [&](int r, std::vector<double>& steps) {
-          MdpEnvironment env(maze);
-          Rng rng = run_rng(out, kStepsPerEpisode + static_cast<std::uint64_t>(n), r);
-          DynaQ agent(env, {.alpha = 0.1, .gamma = 0.95, .epsilon = 0.1, .planning_steps = n});
-          for (int e = 0; e < episodes; ++e) {
-            steps[static_cast<std::size_t>(e)] =
-                rl::tabular::run_episode(env, agent, rng, {.max_steps = 100000}).steps;
-          }
-        });
-    rl::text::Series line{.name = fmt::format("n = {}", n), .y = {}, .x = {}};
-    for (int e = 1; e < episodes; ++e) {  // from episode 2, as in the book
-      line.x.push_back(e + 1);
-      line.y.push_back(curve[static_cast<std::size_t>(e)]);
-    }
-    series.push_back(std::move(line));
+    const StepsCurve c = steps_per_episode(
+        out, maze, {.alpha = 0.1, .gamma = 0.95, .epsilon = 0.1, .planning_steps = n}, 20, 50,
+        100000, 2);
+    series.push_back(from_episode_2(fmt::format("n = {}", n), c.mean));
   }
   out.line(rl::text::render_line_chart(
       series,

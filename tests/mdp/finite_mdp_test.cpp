@@ -210,7 +210,7 @@ TEST(MdpBuilder, GridStateCellIsDerivedFromCellState) {
 //   s1: a1 → {0.5: s2 r=1, 0.5: s2 r=3}   (two outcomes with the same next state stay separate)
 //   s2: a0 → {0.1: s3 r=10, 0.9: s0 r=-2}
 //   s3: terminal
-FiniteMdp layout_model() {
+MdpBuilder layout_builder_without_grid() {
   MdpBuilder b(4, 3);
   b.set_name("layout");
   b.add_transition(2, 0, 0.1, 3, 10.0);
@@ -221,21 +221,17 @@ FiniteMdp layout_model() {
   b.add_transition(2, 0, 0.9, 0, -2.0);
   b.add_transition(1, 1, 0.5, 2, 3.0);
   b.set_terminal(3).set_state_name(3, "goal").set_action_name(2, "jump").set_gamma(0.9);
+  return b;
+}
+
+FiniteMdp layout_model() {
+  const MdpBuilder b = layout_builder_without_grid();
   return b.build();
 }
 
 // The builder of layout_model() with a 2 × 2 grid, for comparing the two build()s.
 MdpBuilder layout_builder() {
-  MdpBuilder b(4, 3);
-  b.set_name("layout");
-  b.add_transition(2, 0, 0.1, 3, 10.0);
-  b.add_transition(0, 2, 0.25, 1, 4.0);
-  b.add_transition(1, 1, 0.5, 2, 1.0);
-  b.add_transition(0, 0, 1.0, 0, -1.0);
-  b.add_transition(0, 2, 0.75, 2, 0.0);
-  b.add_transition(2, 0, 0.9, 0, -2.0);
-  b.add_transition(1, 1, 0.5, 2, 3.0);
-  b.set_terminal(3).set_state_name(3, "goal").set_action_name(2, "jump").set_gamma(0.9);
+  MdpBuilder b = layout_builder_without_grid();
   GridLayout grid(2, 2);
   for (int c = 0; c < 4; ++c) grid.cell_state[static_cast<std::size_t>(c)] = c;
   grid.cell_label[3] = "G";
