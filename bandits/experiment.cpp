@@ -8,7 +8,6 @@
 #include <mutex>
 #include <system_error>
 #include <thread>
-#include <variant>
 
 #include <fmt/core.h>
 
@@ -18,79 +17,6 @@
 namespace rl::bandits {
 
 namespace {
-
-// Sums over runs at one recorded step (means and standard errors come from these at the end).
-struct Moments {
-  double reward = 0.0;
-  double reward_sq = 0.0;
-  double optimal = 0.0;
-  double regret = 0.0;
-  double regret_sq = 0.0;
-  double pseudo = 0.0;
-  double pseudo_sq = 0.0;
-};
-
-struct AgentSums {
-  std::vector<Moments> at;  // one per recorded step
-  double average = 0.0;     // Σ over runs of (1/T) Σ_t R_t
-  double average_sq = 0.0;
-
-  void clear() {
-    std::fill(at.begin(), at.end(), Moments{});
-    average = 0.0;
-    average_sq = 0.0;
-  }
-  void add(const AgentSums& other) {
-    for (std::size_t i = 0; i < at.size(); ++i) {
-      Moments& m = at[i];
-      const Moments& o = other.at[i];
-      m.reward += o.reward;
-      m.reward_sq += o.reward_sq;
-      m.optimal += o.optimal;
-      m.regret += o.regret;
-      m.regret_sq += o.regret_sq;
-      m.pseudo += o.pseudo;
-      m.pseudo_sq += o.pseudo_sq;
-    }
-    average += other.average;
-    average_sq += other.average_sq;
-  }
-};
-
-// One run of one agent: the whole hot loop, compiled separately for each agent type (no virtual
-// call, no allocation per pull).
-template <BanditAgent A>
-void play_run(A& agent, Testbed& testbed, Rng& agent_rng, Rng& reward_rng, int steps,
-              const std::vector<int>& record, AgentSums& sums) {
-  double regret = 0.0;  // Σ μ* − R
-  double pseudo = 0.0;  // Σ μ* − q*(A)
-  double total = 0.0;   // Σ R
-  std::size_t next = 0;
-  for (int t = 1; t <= steps; ++t) {
-    const int arm = agent.select(agent_rng);
-    const double reward = testbed.pull(arm, reward_rng);
-    agent.update(arm, reward);
-    const double best = testbed.optimal_mean();
-    regret += best - reward;
-    pseudo += best - testbed.mean(arm);
-    total += reward;
-    if (record[next] == t) {
-      Moments& m = sums.at[next];
-      m.reward += reward;
-      m.reward_sq += reward * reward;
-      m.optimal += testbed.is_optimal(arm) ? 1.0 : 0.0;
-      m.regret += regret;
-      m.regret_sq += regret * regret;
-      m.pseudo += pseudo;
-      m.pseudo_sq += pseudo * pseudo;
-      if (next + 1 < record.size()) ++next;
-    }
-    testbed.advance(reward_rng);
-  }
-  const double average = total / steps;
-  sums.average += average;
-  sums.average_sq += average * average;
-}
 
 Estimate estimate(double sum, double sum_sq, int n) {
   Estimate e;
@@ -178,8 +104,8 @@ ExperimentResult run_experiment(const TestbedOptions& testbed, const std::vector
   const int blocks = (runs + block_runs - 1) / block_runs;
   const int threads = std::min(options.threads, blocks);
 
-  std::vector<AgentSums> total(agents.size());
-  for (AgentSums& s : total) s.at.resize(record.size());
+  std::vector<RunSums> total(agents.size());
+  for (RunSums& s : total) s.at.resize(record.size());
 
   std::atomic<int> next_block{0};
   std::mutex mutex;
@@ -191,11 +117,11 @@ ExperimentResult run_experiment(const TestbedOptions& testbed, const std::vector
   auto worker = [&]() {
     try {
       std::vector<Agent> mine = agents;  // this thread's copies
-      std::vector<AgentSums> sums = total;
+      std::vector<RunSums> sums = total;
       while (true) {
         const int block = next_block.fetch_add(1);
         if (block >= blocks) break;
-        for (AgentSums& s : sums) s.clear();
+        for (RunSums& s : sums) s.clear();
         const int first = block * block_runs;
         const int last = std::min(runs, first + block_runs);
         for (int run = first; run < last; ++run) {
@@ -207,12 +133,7 @@ ExperimentResult run_experiment(const TestbedOptions& testbed, const std::vector
             Testbed bed = instance;
             Rng reward_rng = reward_start;
             Rng agent_rng(derive_seed(run_seed, 2 + i));
-            std::visit(
-                [&](auto& agent) {
-                  agent.reset();
-                  play_run(agent, bed, agent_rng, reward_rng, options.steps, record, sums[i]);
-                },
-                mine[i]);
+            mine[i].play(bed, agent_rng, reward_rng, options.steps, record, sums[i]);
           }
         }
         std::unique_lock<std::mutex> lock(mutex);
@@ -251,7 +172,7 @@ ExperimentResult run_experiment(const TestbedOptions& testbed, const std::vector
   for (std::size_t i = 0; i < agents.size(); ++i) {
     AgentResult r;
     r.name = name(agents[i]);
-    for (const Moments& m : total[i].at) {
+    for (const StepSums& m : total[i].at) {
       auto push = [&](Curve& c, double sum, double sum_sq) {
         const Estimate e = estimate(sum, sum_sq, runs);
         c.mean.push_back(e.mean);

@@ -32,6 +32,8 @@ class BetaThompson {
   Update update(int arm, double reward);
   void reset();
   std::string name() const;  // "Thompson Beta(1,1)"
+  // Beta-Bernoulli: rewards must be 0 or 1 (run_experiment checks the testbed's arms).
+  static constexpr bool needs_unit_rewards() { return true; }
 
   int arms() const { return static_cast<int>(mean_.size()); }
   int steps() const { return t_; }

@@ -41,35 +41,27 @@ void pull_loop(benchmark::State& state, A agent, ArmKind kind) {
   state.SetLabel(agent.name());
 }
 
+template <BanditAgent A>
+void register_agent(const std::string& name, A agent, ArmKind kind = ArmKind::Gaussian) {
+  benchmark::RegisterBenchmark(
+      ("BM_Agent/" + name).c_str(),
+      [agent, kind](benchmark::State& state) { pull_loop(state, agent, kind); });
+}
+
 void register_agents() {
-  struct Case {
-    std::string name;
-    Agent agent;
-    ArmKind kind = ArmKind::Gaussian;
-  };
-  const std::vector<Case> cases = {
-      {"greedy", EpsilonGreedy(kArms, {.epsilon = 0.0})},
-      {"eps-greedy", EpsilonGreedy(kArms, {.epsilon = 0.1})},
-      {"eps-greedy-alpha", EpsilonGreedy(kArms, {.epsilon = 0.1, .alpha = 0.1})},
-      {"eps-greedy-course-notes",
-       EpsilonGreedy(kArms, {.epsilon = 1.0, .schedule = EpsilonSchedule::CourseNotes})},
-      {"optimistic", EpsilonGreedy(kArms, {.epsilon = 0.0, .alpha = 0.1, .initial_value = 5.0})},
-      {"explore-first", ExploreFirst(kArms, {.pulls_per_arm = 10})},
-      {"ucb", Ucb(kArms, {.c = 2.0})},
-      {"gradient", GradientBandit(kArms, {.alpha = 0.1})},
-      {"softmax", Softmax(kArms, {.temperature = 0.1})},
-      {"thompson-gaussian", GaussianThompson(kArms)},
-      {"thompson-beta", BetaThompson(kArms), ArmKind::Bernoulli},
-  };
-  for (const Case& c : cases) {
-    std::visit(
-        [&](const auto& agent) {
-          benchmark::RegisterBenchmark(
-              ("BM_Agent/" + c.name).c_str(),
-              [agent, kind = c.kind](benchmark::State& state) { pull_loop(state, agent, kind); });
-        },
-        c.agent);
-  }
+  register_agent("greedy", EpsilonGreedy(kArms, {.epsilon = 0.0}));
+  register_agent("eps-greedy", EpsilonGreedy(kArms, {.epsilon = 0.1}));
+  register_agent("eps-greedy-alpha", EpsilonGreedy(kArms, {.epsilon = 0.1, .alpha = 0.1}));
+  register_agent("eps-greedy-course-notes",
+                 EpsilonGreedy(kArms, {.epsilon = 1.0, .schedule = EpsilonSchedule::CourseNotes}));
+  register_agent("optimistic",
+                 EpsilonGreedy(kArms, {.epsilon = 0.0, .alpha = 0.1, .initial_value = 5.0}));
+  register_agent("explore-first", ExploreFirst(kArms, {.pulls_per_arm = 10}));
+  register_agent("ucb", Ucb(kArms, {.c = 2.0}));
+  register_agent("gradient", GradientBandit(kArms, {.alpha = 0.1}));
+  register_agent("softmax", Softmax(kArms, {.temperature = 0.1}));
+  register_agent("thompson-gaussian", GaussianThompson(kArms));
+  register_agent("thompson-beta", BetaThompson(kArms), ArmKind::Bernoulli);
 }
 
 void BM_Figure22(benchmark::State& state) {
