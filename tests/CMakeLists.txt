@@ -34,6 +34,8 @@ rl_add_test_folder(planning DEPS rl::planning)
 rl_add_test_folder(deep DEPS rl::deep)
 rl_add_test_folder(text DEPS rl::text)
 rl_add_test_folder(cli DEPS rl::cli)
+# The gdb pretty-printers (scripts/gdb), on a tiny program run in batch gdb.
+add_subdirectory(debug)
 # Tests of lesson bodies (helpers in lessons/*.cpp) link every lesson.
 if(RL_BUILD_LESSONS)
   rl_add_test_folder(lessons DEPS ${RL_LESSON_BODIES})
