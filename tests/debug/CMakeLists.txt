@@ -6,10 +6,27 @@ if(NOT RL_GDB)
   return()
 endif()
 
-# The program is compiled at -O0 -g and without sanitizers in every preset, so that gdb sees the
-# same variables whatever the build type (the last -O and -g on the command line win).
+# The program is compiled with the debug preset's flags (-O0 -g3 -fno-var-tracking) and without
+# sanitizers in every preset, so gdb sees the same variables whatever the build type (the last -O
+# and -g on the command line win). It includes fmt, as the lessons do: without -fno-var-tracking
+# gdb would stop before the prologue and print garbage arguments, and the test would fail.
+set(presets_file ${PROJECT_SOURCE_DIR}/CMakePresets.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${presets_file})
+file(READ ${presets_file} presets)
+set(debug_flags "-O0 -g")
+string(JSON count LENGTH "${presets}" configurePresets)
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  string(JSON name GET "${presets}" configurePresets ${i} name)
+  if(name STREQUAL "debug")
+    string(JSON debug_flags GET "${presets}" configurePresets ${i} cacheVariables
+           CMAKE_CXX_FLAGS_DEBUG)
+  endif()
+endforeach()
+separate_arguments(debug_flags UNIX_COMMAND "${debug_flags}")
+
 add_executable(eigen_printers_program eigen_printers_program.cpp)
-target_link_libraries(eigen_printers_program PRIVATE Eigen3::Eigen)
+target_link_libraries(eigen_printers_program PRIVATE Eigen3::Eigen fmt::fmt)
 foreach(property COMPILE_OPTIONS LINK_OPTIONS)
   get_target_property(options eigen_printers_program ${property})
   if(options)
@@ -17,7 +34,7 @@ foreach(property COMPILE_OPTIONS LINK_OPTIONS)
     set_target_properties(eigen_printers_program PROPERTIES ${property} "${options}")
   endif()
 endforeach()
-target_compile_options(eigen_printers_program PRIVATE -O0 -g)
+target_compile_options(eigen_printers_program PRIVATE ${debug_flags})
 rl_target_warnings(eigen_printers_program)
 
 add_test(NAME debug.gdb_eigen_printers COMMAND ${CMAKE_COMMAND} -DGDB=${RL_GDB}

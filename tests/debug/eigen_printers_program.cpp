@@ -1,5 +1,8 @@
 // A tiny program for the gdb pretty-printer test (print_eigen.cmake): Eigen matrices and vectors
 // of the shapes the toolkit uses, with numbers a test can read back.
+#include <string>
+
+#include <fmt/format.h>
 #include <Eigen/Core>
 
 namespace {
@@ -18,6 +21,9 @@ namespace {
 }  // namespace
 
 int main() {
+  // fmt's always-inline functions give this translation unit location lists, as in every lesson:
+  // the case where gdb stops before the prologue unless -fno-var-tracking (the debug preset).
+  const std::string title = fmt::format("{}x{}", 3, 4);
   // q(s, a) = -s - 0.5 a, a 3x4 action-value table (column-major, like rl::mdp::ActionValues).
   Eigen::MatrixXd q(3, 4);
   for (int s = 0; s < 3; ++s) {
@@ -39,5 +45,5 @@ int main() {
     for (int j = 0; j < 12; ++j) tall(i, j) = 100 * i + j;
   }
   const Eigen::VectorXd empty;
-  return stop_here(q, v, fixed, counts, point, pairs, tall, empty) > 0.0 ? 0 : 1;
+  return stop_here(q, v, fixed, counts, point, pairs, tall, empty) > 0.0 && title == "3x4" ? 0 : 1;
 }
