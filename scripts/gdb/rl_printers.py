@@ -1,11 +1,11 @@
 # gdb pretty-printers for Eigen matrices and vectors, and the command rl-row.
 #
 #   (gdb) print q_
-#   $1 = Eigen::Matrix<double,-1,-1> 48x4 = {{0, -1, -1, -1}, {-1.5, -1, -2, -1}, ... 40 more rows}
+#   $1 = Eigen::Matrix<double,-1,-1> 3x4 = {{0, -0.5, -1, -1.5}, {-1, -1.5, -2, -2.5}, {-2, -2.5, -3, -3.5}}
 #   (gdb) print v_
-#   $2 = Eigen::Matrix<double,-1,1> 16 = {0, -14, -20, -22, -14, -18, -20, -20, -22, -20, -14, 0}
-#   (gdb) rl-row q_ 36
-#   q_.row(36) = {-1, -1, -100, -1}
+#   $2 = Eigen::Matrix<double,-1,1> 5 = {0.25, 10.25, 20.25, 30.25, 40.25}
+#   (gdb) rl-row q_ 2
+#   q_.row(2) = {-2, -2.5, -3, -3.5}
 #
 # Load it with `source scripts/gdb/rl_printers.py` (README, "Stepping through an algorithm in gdb").
 # Longer ones are cut, with a count: matrices at RL_MAX_ROWS rows of RL_MAX_COLS entries, vectors
