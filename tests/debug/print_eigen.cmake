@@ -7,9 +7,14 @@ execute_process(
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
 set(all "${out}${err}")
 
-# Where the debugger may not trace processes (containers without ptrace), there is nothing to check.
+# Where the debugger may not trace processes (containers without ptrace), or has no Python, there
+# is nothing to check.
 if(NOT all MATCHES "Breakpoint 1, " AND all MATCHES "ptrace|Operation not permitted")
   message(STATUS "gdb cannot run the program here (no ptrace): skipped\n${all}")
+  return()
+endif()
+if(all MATCHES "Python scripting is not supported")
+  message(STATUS "gdb cannot run the program here with the printers (no Python): skipped")
   return()
 endif()
 
