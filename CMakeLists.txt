@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.21)
+cmake_minimum_required(VERSION 3.24)
 project(RLToolkit VERSION 0.1.0 DESCRIPTION "A C++20 toolkit for teaching reinforcement learning and planning"
   LANGUAGES CXX)
 

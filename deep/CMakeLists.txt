@@ -1,1 +1,1 @@
-rl_add_module_from_folder(deep DEPS rl::mdp)
+rl_add_module_from_folder(deep REGISTERS DEPS rl::mdp)

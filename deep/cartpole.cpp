@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "deep/control_environments.hpp"
 #include "deep/control_render.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
@@ -179,5 +180,13 @@ std::string CartPole::render(bool ascii) const {
   canvas.text(0, 0, status);
   return canvas.str();
 }
+
+// In the list of control environments (control_environments.hpp).
+namespace {
+const ControlEnvironmentRegistrar registrar{
+    {.name = "CartPole-v1",
+     .make = [] { return std::unique_ptr<ControlEnvironment>(std::make_unique<CartPole>()); },
+     .order = 10}};
+}  // namespace
 
 }  // namespace rl::deep

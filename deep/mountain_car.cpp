@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "deep/control_environments.hpp"
 #include "deep/control_render.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
@@ -173,5 +174,13 @@ std::string MountainCar::render(bool ascii) const {
   canvas.text(0, 0, status);
   return canvas.str();
 }
+
+// In the list of control environments (control_environments.hpp).
+namespace {
+const ControlEnvironmentRegistrar registrar{
+    {.name = "MountainCar-v0",
+     .make = [] { return std::unique_ptr<ControlEnvironment>(std::make_unique<MountainCar>()); },
+     .order = 20}};
+}  // namespace
 
 }  // namespace rl::deep

@@ -17,6 +17,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/core.h>
@@ -28,21 +29,19 @@
 #include "lessons/text/chart.hpp"
 #include "lessons/text/grid.hpp"
 #include "lessons/text/table.hpp"
+#include "mdp/errors.hpp"
 #include "mdp/gridworld_map.hpp"
 #include "mdp/gridworlds.hpp"
 #include "mdp/maximization_bias.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "mdp/rng.hpp"
+#include "mdp/worker_team.hpp"
 #include "tabular/double_q_learning.hpp"
 #include "tabular/episode_loop.hpp"
-#include "tabular/expected_sarsa.hpp"
-#include "tabular/n_step_sarsa.hpp"
+#include "tabular/learner_registry.hpp"
 #include "tabular/q_learning.hpp"
 #include "tabular/sarsa.hpp"
-#include "tabular/sarsa_lambda.hpp"
-#include "tabular/thread_team.hpp"
 #include "tabular/update_trace.hpp"
-#include "tabular/watkins_q_lambda.hpp"
 
 namespace {
 
@@ -65,8 +64,9 @@ struct Settings {
   double gamma = kNaN;    // NaN: the problem's own (1; the map's gamma)
   std::string map_file;   // --map FILE: run --method on this map
   std::string method = "sarsa";
-  int n = 4;            // n-step SARSA
-  double lambda = 0.9;  // SARSA(λ), Q(λ)
+  std::string compare = "sarsa,q-learning,expected-sarsa";  // Figure 6.4's learners
+  int n = 4;                                                // n-step SARSA
+  double lambda = 0.9;                                      // SARSA(λ), Q(λ)
   int threads = 2;
 };
 
@@ -91,7 +91,7 @@ std::string number(double x) {
 template <class Result>
 std::vector<Result> for_each_run(int runs, int threads, const std::function<Result(int)>& run) {
   std::vector<Result> results(static_cast<std::size_t>(runs));
-  rl::tabular::ThreadTeam team(std::max(1, std::min(threads, runs)));
+  rl::WorkerTeam team(std::max(1, std::min(threads, runs)));
   const int parts = team.size();
   team.run([&](int part) {
     for (int r = part; r < runs; r += parts) results[static_cast<std::size_t>(r)] = run(r);
@@ -393,20 +393,50 @@ struct CliffRun {
 
 constexpr int kMaxCliffPath = 200;
 
-template <class Learner, class Options>
-CliffRun cliff_run(const FiniteMdp& mdp, Options options, int episodes, std::uint64_t stream,
+CliffRun cliff_run(const FiniteMdp& mdp, const rl::tabular::LearnerEntry& learner,
+                   const rl::tabular::LearnerSettings& settings, int episodes, std::uint64_t stream,
                    int run) {
   rl::mdp::MdpEnvironment env(mdp);
-  Learner agent(env, options);
+  rl::tabular::AnyLearner agent = learner.make(env, settings);
   Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(run));
   CliffRun result;
   result.rewards.reserve(static_cast<std::size_t>(episodes));
   for (int e = 0; e < episodes; ++e) {
-    result.rewards.push_back(rl::tabular::run_episode(env, agent, rng).total_reward);
+    result.rewards.push_back(agent.run_episode(env, rng).total_reward);
   }
   result.greedy = greedy_path(mdp, agent.q(), 1, kMaxCliffPath);
   result.q = agent.q();
   return result;
+}
+
+// "A, B and C".
+std::string listed(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return out;
+}
+
+// The --compare list: registered learner names, separated by commas, at least one.
+std::vector<rl::tabular::LearnerEntry> compared_learners(const std::string& list) {
+  std::vector<rl::tabular::LearnerEntry> learners;
+  std::size_t at = 0;
+  while (at <= list.size()) {
+    std::size_t comma = list.find(',', at);
+    if (comma == std::string::npos) comma = list.size();
+    std::string item = list.substr(at, comma - at);
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    if (item.empty()) {
+      throw rl::InvalidOption("--compare = " + list +
+                              ": allowed: learner names separated by "
+                              "commas, e.g. sarsa,q-learning");
+    }
+    learners.push_back(rl::tabular::find_learner(item, "--compare"));
+    at = comma + 1;
+  }
+  return learners;
 }
 
 void print_cliff(rl::cli::Output& out, const Settings& s) {
@@ -416,41 +446,56 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
   const double gamma = or_default(s.gamma, mdp.gamma());
   const int episodes = or_default(s.episodes, 500);
   const int runs = or_default(s.runs, out.quick() ? 10 : 100);
+  const std::vector<rl::tabular::LearnerEntry> learners = compared_learners(s.compare);
+  std::vector<std::string> titles;
+  std::size_t title_width = 0;
+  for (const rl::tabular::LearnerEntry& l : learners) {
+    titles.push_back(l.title);
+    title_width = std::max(title_width, l.title.size());
+  }
   out.heading(
-      "SARSA, Q-learning and Expected SARSA on cliff walking - Sutton & Barto, Example 6.6 / "
-      "Figure 6.4",
-      fmt::format("4x12 grid, -1 per step, -100 for stepping into the cliff C (and back to S)\n"
-                  "alpha = {}, epsilon = {}, gamma = {}, Q_0 = 0, {} runs x {} episodes",
+      fmt::format("{} on cliff walking - Sutton & Barto, Example 6.6 / Figure 6.4", listed(titles)),
+      fmt::format("4x12 grid, -1 per step, -100 for stepping into the cliff C (and back "
+                  "to S)\nalpha = {}, epsilon = {}, gamma = {}, Q_0 = 0, {} runs x {} "
+                  "episodes",
                   number(alpha), number(epsilon), number(gamma), runs, episodes));
-  out.formula(
-      "SARSA:           target = R + gamma Q(S',A')                              (6.7)\n"
-      "    Q-learning:      target = R + gamma max_a Q(S',a)                          (6.8)\n"
-      "    Expected SARSA:  target = R + gamma sum_a pi(a|S') Q(S',a)                 (6.9)");
+  const rl::tabular::LearnerSettings settings{
+      .alpha = alpha, .gamma = gamma, .epsilon = epsilon, .n = s.n, .lambda = s.lambda};
+  // One line per learner, the equation numbers in one column.
+  std::vector<std::pair<std::string, std::string>> lines;  // (update, "(6.7)")
+  std::size_t update_width = 0;
+  for (const rl::tabular::LearnerEntry& l : learners) {
+    std::string update = l.formula(settings);
+    std::string reference;
+    if (const std::size_t at = update.rfind("   ("); at != std::string::npos) {
+      reference = update.substr(at + 3);
+      update.erase(at);
+    }
+    update_width = std::max(update_width, update.size());
+    lines.emplace_back(update, reference);
+  }
+  std::string formulas;
+  for (std::size_t i = 0; i < learners.size(); ++i) {
+    std::string line = fmt::format("{:<{}}  {:<{}}   {}", learners[i].title + ":", title_width + 1,
+                                   lines[i].first, update_width, lines[i].second);
+    line.erase(line.find_last_not_of(' ') + 1);
+    formulas += (i == 0 ? "" : "\n    ") + line;
+  }
+  out.formula(formulas);
 
   struct Method {
     std::string name;
     std::function<CliffRun(int)> run;
   };
+  // Learner i of the list draws from stream i, so the default three keep their numbers.
   const std::uint64_t base = rl::derive_seed(out.seed(), kCliff);
-  const std::vector<Method> methods = {
-      {"SARSA",
-       [&](int r) {
-         return cliff_run<rl::tabular::Sarsa>(
-             mdp, rl::tabular::SarsaOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
-             episodes, rl::derive_seed(base, 0), r);
-       }},
-      {"Q-learning",
-       [&](int r) {
-         return cliff_run<rl::tabular::QLearning>(
-             mdp, rl::tabular::QLearningOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
-             episodes, rl::derive_seed(base, 1), r);
-       }},
-      {"Expected SARSA", [&](int r) {
-         return cliff_run<rl::tabular::ExpectedSarsa>(
-             mdp,
-             rl::tabular::ExpectedSarsaOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
-             episodes, rl::derive_seed(base, 2), r);
-       }}};
+  std::vector<Method> methods;
+  for (std::size_t i = 0; i < learners.size(); ++i) {
+    methods.push_back({learners[i].title, [&, i](int r) {
+                         return cliff_run(mdp, learners[i], settings, episodes,
+                                          rl::derive_seed(base, i), r);
+                       }});
+  }
 
   std::vector<rl::text::Series> series;
   std::vector<rl::text::Series> unsmoothed;  // for the CSV
@@ -520,8 +565,12 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
             unsmoothed);
   out.table(table);
   out.csv(per_run.title, rl::text::to_csv(per_run));
-  print_blocks(out, {render_path(mdp, paths[0], "SARSA's most common greedy path", out),
-                     render_path(mdp, paths[1], "Q-learning's most common greedy path", out)});
+  std::vector<std::string> pictures;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    pictures.push_back(
+        render_path(mdp, paths[i], methods[i].name + "'s most common greedy path", out));
+  }
+  print_blocks(out, pictures);
   out.notice(
       "Q-learning learns the optimal path right along the cliff (13 steps), but it learns the "
       "values of the greedy policy while it behaves epsilon-greedily, so now and then an "
@@ -619,71 +668,6 @@ void print_bias(rl::cli::Output& out, const Settings& s) {
 // ---------------------------------------------------------------------------------------------
 // --map FILE: the chosen method on any map
 
-// Calls f(learner) with a freshly built learner of the chosen method.
-template <class F>
-void with_learner(const std::string& method, const rl::mdp::Environment& env, double alpha,
-                  double gamma, double epsilon, int n, double lambda, F&& f) {
-  using namespace rl::tabular;
-  if (method == "sarsa") {
-    Sarsa l(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
-    f(l);
-  } else if (method == "expected-sarsa") {
-    ExpectedSarsa l(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
-    f(l);
-  } else if (method == "q-learning") {
-    QLearning l(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
-    f(l);
-  } else if (method == "double-q") {
-    DoubleQLearning l(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
-    f(l);
-  } else if (method == "n-step-sarsa") {
-    NStepSarsa l(env, {.n = n, .alpha = alpha, .gamma = gamma, .epsilon = epsilon});
-    f(l);
-  } else if (method == "sarsa-lambda") {
-    SarsaLambda l(env, {.lambda = lambda,
-                        .trace = TraceKind::Replacing,
-                        .alpha = alpha,
-                        .gamma = gamma,
-                        .epsilon = epsilon});
-    f(l);
-  } else {
-    WatkinsQLambda l(env, {.lambda = lambda,
-                           .trace = TraceKind::Replacing,
-                           .alpha = alpha,
-                           .gamma = gamma,
-                           .epsilon = epsilon});
-    f(l);
-  }
-}
-
-std::string method_formula(const std::string& method, int n, double lambda) {
-  if (method == "sarsa") return "Q(S,A) <- Q(S,A) + alpha [ R + gamma Q(S',A') - Q(S,A) ]   (6.7)";
-  if (method == "expected-sarsa") {
-    return "Q(S,A) <- Q(S,A) + alpha [ R + gamma sum_a pi(a|S') Q(S',a) - Q(S,A) ]   (6.9)";
-  }
-  if (method == "q-learning") {
-    return "Q(S,A) <- Q(S,A) + alpha [ R + gamma max_a Q(S',a) - Q(S,A) ]   (6.8)";
-  }
-  if (method == "double-q") {
-    return "Q1(S,A) <- Q1(S,A) + alpha [ R + gamma Q2(S', argmax_a Q1(S',a)) - Q1(S,A) ]   (6.10)";
-  }
-  if (method == "n-step-sarsa") {
-    return fmt::format(
-        "G = R_t+1 + ... + gamma^{} R_t+{} + gamma^{} Q(S_t+{},A_t+{})   (7.4), n = {}", n - 1, n,
-        n, n, n, n);
-  }
-  if (method == "sarsa-lambda") {
-    return fmt::format(
-        "delta = R + gamma Q(S',A') - Q(S,A);  Q += alpha delta e;  e <- gamma "
-        "lambda e   (12.7), lambda = {}, replacing traces",
-        number(lambda));
-  }
-  return fmt::format(
-      "delta = R + gamma max_a Q(S',a) - Q(S,A);  e cut after exploratory "
-      "actions   (12.10), lambda = {}, replacing traces",
-      number(lambda));
-}
-
 // `map` and `mdp` were loaded and built before anything was printed.
 void print_map(rl::cli::Output& out, const Settings& s, const rl::mdp::GridworldMap& map,
                const FiniteMdp& mdp) {
@@ -693,7 +677,10 @@ void print_map(rl::cli::Output& out, const Settings& s, const rl::mdp::Gridworld
   const int episodes = or_default(s.episodes, out.quick() ? 100 : 500);
   const int runs = or_default(s.runs, out.quick() ? 2 : 10);
   const int max_steps = map.time_limit > 0 ? map.time_limit : 10000;
-  out.heading(fmt::format("{} on {}", s.method, mdp.name()),
+  const rl::tabular::LearnerEntry learner = rl::tabular::find_learner(s.method);
+  const rl::tabular::LearnerSettings settings{
+      .alpha = alpha, .gamma = gamma, .epsilon = epsilon, .n = s.n, .lambda = s.lambda};
+  out.heading(fmt::format("{} on {}", learner.title, mdp.name()),
               fmt::format("{} states, {} actions; alpha = {}, epsilon = {}, gamma = {}, Q_0 = 0\n"
                           "{} runs x {} episodes of at most {} steps",
                           mdp.num_states(), mdp.num_actions(), number(alpha), number(epsilon),
@@ -701,7 +688,7 @@ void print_map(rl::cli::Output& out, const Settings& s, const rl::mdp::Gridworld
   for (const std::string& warning : rl::mdp::validate_gridworld(map)) {
     out.line("  warning: " + warning);
   }
-  out.formula(method_formula(s.method, s.n, s.lambda));
+  out.formula(learner.formula(settings));
 
   const rl::tabular::EpisodeOptions limit{.max_steps = max_steps};
   const rl::tabular::TraceLabels labels = trace_labels(mdp, out);
@@ -717,33 +704,32 @@ void print_map(rl::cli::Output& out, const Settings& s, const rl::mdp::Gridworld
     MapRun result;
     rl::mdp::MdpEnvironment env(mdp);
     Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
-    with_learner(s.method, env, alpha, gamma, epsilon, s.n, s.lambda, [&](auto& agent) {
-      for (int e = 0; e < episodes; ++e) {
-        EpisodeStats stats;
-        if (interactive && out.trace()) {
-          stats = rl::tabular::run_episode(
-              env, agent, rng,
-              {.on_step =
-                   [&](const StepInfo& i) {
-                     out.line(fmt::format("  ep {:>3} t {:>4}  {}", e + 1, i.step,
-                                          rl::tabular::format_update(i.update, labels)));
-                   }},
-              limit, e);
-        } else {
-          stats = rl::tabular::run_episode(env, agent, rng, limit);
-        }
-        result.steps.push_back(stats.steps);
-        result.rewards.push_back(stats.total_reward);
-        result.truncated += stats.truncated ? 1 : 0;
-        if (interactive && out.options().step) {
-          out.line(fmt::format("episode {}: {} steps, sum of rewards {}", e + 1, stats.steps,
-                               number(stats.total_reward)));
-          print_q(out, mdp, agent.q(), fmt::format("after episode {}", e + 1));
-          out.pause(fmt::format("episode {}", e + 1));
-        }
+    rl::tabular::AnyLearner agent = learner.make(env, settings);
+    for (int e = 0; e < episodes; ++e) {
+      EpisodeStats stats;
+      if (interactive && out.trace()) {
+        stats = agent.run_episode(
+            env, rng,
+            {.on_step =
+                 [&](const StepInfo& i) {
+                   out.line(fmt::format("  ep {:>3} t {:>4}  {}", e + 1, i.step,
+                                        rl::tabular::format_update(i.update, labels)));
+                 }},
+            limit, e);
+      } else {
+        stats = agent.run_episode(env, rng, {}, limit, e);
       }
-      result.q = agent.q();
-    });
+      result.steps.push_back(stats.steps);
+      result.rewards.push_back(stats.total_reward);
+      result.truncated += stats.truncated ? 1 : 0;
+      if (interactive && out.options().step) {
+        out.line(fmt::format("episode {}: {} steps, sum of rewards {}", e + 1, stats.steps,
+                             number(stats.total_reward)));
+        print_q(out, mdp, agent.q(), fmt::format("after episode {}", e + 1));
+        out.pause(fmt::format("episode {}", e + 1));
+      }
+    }
+    result.q = agent.q();
     return result;
   };
   const MapRun first = one_run(0, true);
@@ -817,9 +803,9 @@ int run_lesson_control(int argc, char** argv) {
   app.add_probability("--epsilon", s.epsilon, "Exploration of the epsilon-greedy policies (0.1)");
   app.add_probability("--gamma", s.gamma, "Discount (default: the problem's own, 1 here)");
   app.add_text("--map", s.map_file, "Run --method on this gridworld map instead (see README)");
-  app.add_choice("--method", s.method, "Learner for --map",
-                 {"sarsa", "expected-sarsa", "q-learning", "double-q", "n-step-sarsa",
-                  "sarsa-lambda", "q-lambda"});
+  app.add_choice("--method", s.method, "Learner for --map", rl::tabular::learner_names());
+  app.add_text("--compare", s.compare,
+               "Learners of Figure 6.4, separated by commas (any of --method's choices)");
   app.add_count("--n", s.n, "n of n-step SARSA", 1, 100000);
   app.add_probability("--lambda", s.lambda, "lambda of sarsa-lambda and q-lambda");
   app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
@@ -828,6 +814,7 @@ int run_lesson_control(int argc, char** argv) {
   // A bad map file is a usage error before anything is printed.
   std::optional<rl::mdp::GridworldMap> map;
   std::optional<FiniteMdp> map_mdp;
+  compared_learners(s.compare);  // an unknown name is a usage error, before any output
   if (!s.map_file.empty()) {
     map = rl::mdp::load_gridworld_map(s.map_file);
     map_mdp = rl::mdp::build_gridworld(*map);
@@ -857,17 +844,12 @@ void preview_control(rl::cli::Output& out) {
   const int runs = 10;
   ActionValues sarsa_q = ActionValues::Zero(mdp.num_states(), mdp.num_actions());
   ActionValues q_q = sarsa_q;
+  const rl::tabular::LearnerSettings settings{.alpha = 0.5, .gamma = 1.0, .epsilon = 0.1};
+  const rl::tabular::LearnerEntry sarsa = rl::tabular::find_learner("sarsa");
+  const rl::tabular::LearnerEntry q_learning = rl::tabular::find_learner("q-learning");
   for (int r = 0; r < runs; ++r) {
-    sarsa_q += cliff_run<rl::tabular::Sarsa>(
-                   mdp, rl::tabular::SarsaOptions{.alpha = 0.5, .gamma = 1.0, .epsilon = 0.1}, 500,
-                   rl::derive_seed(base, 0), r)
-                   .q /
-               runs;
-    q_q += cliff_run<rl::tabular::QLearning>(
-               mdp, rl::tabular::QLearningOptions{.alpha = 0.5, .gamma = 1.0, .epsilon = 0.1}, 500,
-               rl::derive_seed(base, 1), r)
-               .q /
-           runs;
+    sarsa_q += cliff_run(mdp, sarsa, settings, 500, rl::derive_seed(base, 0), r).q / runs;
+    q_q += cliff_run(mdp, q_learning, settings, 500, rl::derive_seed(base, 1), r).q / runs;
   }
   const Path sarsa_path = greedy_path(mdp, sarsa_q, 1, kMaxCliffPath);
   const Path q_path = greedy_path(mdp, q_q, 1, kMaxCliffPath);

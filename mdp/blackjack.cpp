@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "mdp/catalogue.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
 
@@ -302,5 +303,14 @@ FiniteMdp blackjack_model() {
   b.set_gamma(1.0);
   return b.build();
 }
+
+// In the catalogue (catalogue.hpp), in course order.
+namespace {
+const ProblemRegistrar registrar{{.name = "blackjack",
+                                  .description = "S&B Ex. 5.1: exact infinite deck",
+                                  .build = [] { return blackjack_model(); },
+                                  .large = false,
+                                  .order = 120}};
+}  // namespace
 
 }  // namespace rl::mdp

@@ -1,5 +1,10 @@
 // The catalogue of classic finite MDPs by name, for lessons' `--problem NAME` and for tests that
-// run an algorithm on every problem.
+// run an algorithm on every problem. Each problem registers itself in the file that defines it:
+//
+//   const rl::mdp::ProblemRegistrar registrar{{.name = "my-maze",
+//                                              .description = "my 5x5 maze, -1 a step",
+//                                              .build = [] { return my_maze(); },
+//                                              .order = 500}};
 //
 //   for (const ProblemEntry& p : catalogue()) { FiniteMdp mdp = p.build(); ... }
 //   FiniteMdp mdp = build_problem("gridworld-4.1");   // InvalidOption lists the names if unknown
@@ -10,20 +15,24 @@
 #include <vector>
 
 #include "mdp/finite_mdp.hpp"
+#include "mdp/registry.hpp"
 
 namespace rl::mdp {
 
 struct ProblemEntry {
-  std::string name;         // "gridworld-4.1", "gambler", "jacks-car-rental", ...
-  std::string description;  // one line with its source: "4x4 gridworld, S&B Example 4.1"
-  FiniteMdp (*build)();     // with its textbook defaults
-  bool large;               // slow to build or to solve exactly (e.g. Jack's car rental)
+  std::string name;                // "gridworld-4.1", "gambler", "jacks-car-rental", ...
+  std::string description;         // one line with its source: "4x4 gridworld, S&B Example 4.1"
+  FiniteMdp (*build)() = nullptr;  // with its textbook defaults
+  bool large = false;              // slow to build or to solve exactly (Jack's car rental)
+  int order = 100;                 // position in listings (course order); ties by name
 };
 
-// Every catalogue problem that is a FiniteMdp, in course order.
-const std::vector<ProblemEntry>& catalogue();
+using ProblemRegistrar = Registrar<ProblemEntry>;
 
-// The problem called `name`. Throws rl::InvalidOption naming the allowed names when unknown.
+// Every registered problem, in course order.
+std::vector<ProblemEntry> catalogue();
+
+// The problem called `name`. Throws rl::InvalidOption "problem = NAME: allowed: ..." if unknown.
 FiniteMdp build_problem(std::string_view name);
 
 // The names, in catalogue order (for --problem's allowed values).

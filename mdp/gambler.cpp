@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "mdp/catalogue.hpp"
 #include "mdp/errors.hpp"
 
 namespace rl::mdp {
@@ -39,5 +40,14 @@ FiniteMdp gamblers_problem(GamblerOptions options) {
   b.set_gamma(1.0);
   return b.build();
 }
+
+// In the catalogue (catalogue.hpp), in course order.
+namespace {
+const ProblemRegistrar registrar{{.name = "gambler",
+                                  .description = "S&B Ex. 4.3: p_h = 0.4, goal 100",
+                                  .build = [] { return gamblers_problem(); },
+                                  .large = false,
+                                  .order = 30}};
+}  // namespace
 
 }  // namespace rl::mdp

@@ -5,29 +5,23 @@
 
 #include <fmt/format.h>
 
+#include "mdp/catalogue.hpp"
+#include "mdp/embedded_maps.hpp"
 #include "mdp/errors.hpp"
 
 namespace rl::mdp {
 
-// The maps below are also in maps/*.txt (the tests check that both build the same model).
+// Each map is the file of the same name in maps/ (compiled in: embedded_maps.hpp); the options
+// of the windy gridworld, FrozenLake and the changing mazes are applied to the parsed map.
+
+namespace {
+GridworldMap map_file(const char* file) {
+  return parse_gridworld_map(embedded_map(file), file);
+}
+}  // namespace
 
 GridworldMap sutton_barto_gridworld_3_5_map() {
-  return parse_gridworld_map(R"(; Sutton & Barto, Example 3.5 (Figure 3.2)
-name gridworld (S&B Example 3.5)
-gamma 0.9
-continuing
-uniform_start
-off_grid_reward -1
-teleport A a 10   ; from A every action gives +10 and moves to A'
-teleport B b 5    ; from B every action gives +5 and moves to B'
-grid
-.A.B.
-.....
-...b.
-.....
-.a...
-)",
-                             "sutton_barto_gridworld_3_5");
+  return map_file("sutton_barto_3_5.txt");
 }
 
 FiniteMdp sutton_barto_gridworld_3_5() {
@@ -35,18 +29,7 @@ FiniteMdp sutton_barto_gridworld_3_5() {
 }
 
 GridworldMap small_gridworld_4_1_map() {
-  return parse_gridworld_map(
-      R"(; Sutton & Barto, Example 4.1 (Figure 4.1): the two G are the terminal corners
-name small gridworld (S&B Example 4.1)
-step_reward -1
-uniform_start
-grid
-G...
-....
-....
-...G
-)",
-      "small_gridworld_4_1");
+  return map_file("small_gridworld_4_1.txt");
 }
 
 FiniteMdp small_gridworld_4_1() {
@@ -54,31 +37,19 @@ FiniteMdp small_gridworld_4_1() {
 }
 
 GridworldMap windy_gridworld_map(WindyOptions options) {
-  std::string actions = options.king_moves ? "king" : "4";
-  if (options.stay) actions += "+stay";
-  std::string name = "windy gridworld (S&B Example 6.5";
-  if (options.king_moves) name += ", king's moves";
-  if (options.stay) name += ", stay";
-  if (options.stochastic_wind) name += ", stochastic wind";
-  name += ")";
-  const std::string text =
-      fmt::format(R"(; Sutton & Barto, Example 6.5 (Exercises 6.9 and 6.10 for the options)
-name {}
-step_reward -1
-actions {}
-wind_columns 0 0 0 1 1 1 2 2 1 0
-{}
-grid
-..........
-..........
-..........
-S......G..
-..........
-..........
-..........
-)",
-                  name, actions, options.stochastic_wind ? "stochastic_wind" : "");
-  return parse_gridworld_map(text, "windy_gridworld");
+  GridworldMap map = map_file("windy_gridworld.txt");
+  if (options.king_moves) {  // Exercise 6.9: the 4 diagonal moves after up down left right
+    map.actions.insert(map.actions.end(),
+                       {Move::up_left, Move::up_right, Move::down_left, Move::down_right});
+  }
+  if (options.stay) map.actions.push_back(Move::stay);
+  map.stochastic_wind = options.stochastic_wind;  // Exercise 6.10
+  map.name = "windy gridworld (S&B Example 6.5";
+  if (options.king_moves) map.name += ", king's moves";
+  if (options.stay) map.name += ", stay";
+  if (options.stochastic_wind) map.name += ", stochastic wind";
+  map.name += ")";
+  return map;
 }
 
 FiniteMdp windy_gridworld(WindyOptions options) {
@@ -86,17 +57,7 @@ FiniteMdp windy_gridworld(WindyOptions options) {
 }
 
 GridworldMap cliff_walking_map() {
-  return parse_gridworld_map(R"(; Sutton & Barto, Example 6.6 (Gymnasium CliffWalking-v0)
-name cliff walking (S&B Example 6.6)
-step_reward -1
-cliff_reward -100   ; and back to S, the episode goes on
-grid
-............
-............
-............
-SCCCCCCCCCCG
-)",
-                             "cliff_walking");
+  return map_file("cliff_walking.txt");
 }
 
 FiniteMdp cliff_walking() {
@@ -106,39 +67,17 @@ FiniteMdp cliff_walking() {
 int frozen_lake_time_limit(FrozenLakeOptions options) {
   if (options.size == 4) return kFrozenLake4x4TimeLimit;
   if (options.size == 8) return kFrozenLake8x8TimeLimit;
-  throw InvalidOption(
-      fmt::format("FrozenLakeOptions::size = {}: allowed sizes are 4 and 8", options.size));
+  throw InvalidOption(fmt::format("FrozenLakeOptions.size = {}: allowed: 4 or 8", options.size));
 }
 
 GridworldMap frozen_lake_map(FrozenLakeOptions options) {
-  const int limit = frozen_lake_time_limit(options);  // validates the size
-  const char* grid4 = R"(SFFF
-FHFH
-FFFH
-HFFG
-)";
-  const char* grid8 = R"(SFFFFFFF
-FFFFFFFF
-FFFHFFFF
-FFFFFHFF
-FFFHFFFF
-FHHFFFHF
-FHFFHFHF
-FFFHFFFG
-)";
-  const std::string text =
-      fmt::format(R"(; Gymnasium FrozenLake-v1 ({}x{}{})
-name FrozenLake {}x{}{}
-actions left down right up   ; Gymnasium's order: LEFT=0 DOWN=1 RIGHT=2 UP=3
-slip {}
-goal_reward 1
-time_limit {}
-grid
-{})",
-                  options.size, options.size, options.slippery ? ", slippery" : "", options.size,
-                  options.size, options.slippery ? "" : " (not slippery)",
-                  options.slippery ? "2/3" : "0", limit, options.size == 4 ? grid4 : grid8);
-  return parse_gridworld_map(text, "frozen_lake");
+  frozen_lake_time_limit(options);  // validates the size
+  GridworldMap map = map_file(options.size == 4 ? "frozen_lake_4x4.txt" : "frozen_lake_8x8.txt");
+  if (!options.slippery) {
+    map.slip = 0.0;
+    map.name += " (not slippery)";
+  }
+  return map;
 }
 
 FiniteMdp frozen_lake(FrozenLakeOptions options) {
@@ -148,51 +87,28 @@ FiniteMdp frozen_lake(FrozenLakeOptions options) {
 GridworldMap dyna_maze_map(DynaMazeVariant variant) {
   switch (variant) {
     case DynaMazeVariant::standard:
-      return parse_gridworld_map(R"(; Sutton & Barto, Example 8.1 (Figure 8.2)
-name Dyna maze (S&B Example 8.1)
-gamma 0.95
-goal_reward 1
-grid
-.......#G
-..#....#.
-S.#....#.
-..#......
-.....#...
-.........
-)",
-                                 "dyna_maze");
+      return map_file("dyna_maze.txt");
     case DynaMazeVariant::blocking_before:
-    case DynaMazeVariant::blocking_after:
+      return map_file("blocking_maze.txt");
     case DynaMazeVariant::shortcut_before:
-    case DynaMazeVariant::shortcut_after:
-      break;
+      return map_file("shortcut_maze.txt");
+    case DynaMazeVariant::blocking_after: {
+      // S&B Figure 8.4: the wall on row 3 moves from columns 0..7 to 1..8.
+      GridworldMap map = map_file("blocking_maze.txt");
+      map.grid[3] = ".########";
+      map.name = "blocking maze, after the change (S&B Example 8.2)";
+      return map;
+    }
+    case DynaMazeVariant::shortcut_after: {
+      // S&B Figure 8.5: the wall on row 3 shrinks from columns 1..8 to 1..7.
+      GridworldMap map = map_file("shortcut_maze.txt");
+      map.grid[3] = ".#######.";
+      map.name = "shortcut maze, after the change (S&B Example 8.3)";
+      return map;
+    }
   }
-  const bool blocking =
-      variant == DynaMazeVariant::blocking_before || variant == DynaMazeVariant::blocking_after;
-  const bool before =
-      variant == DynaMazeVariant::blocking_before || variant == DynaMazeVariant::shortcut_before;
-  // Row 3: blocking 0..7 then 1..8; shortcut 1..8 then 1..7 (S&B Figures 8.4 and 8.5).
-  const char* wall_row =
-      blocking ? (before ? "########." : ".########") : (before ? ".########" : ".#######.");
-  const std::string name =
-      fmt::format("{} maze, {} (S&B Example {})", blocking ? "blocking" : "shortcut",
-                  before ? "before the change" : "after the change", blocking ? "8.2" : "8.3");
-  const std::string text = fmt::format(
-      R"(; Sutton & Barto, {}
-name {}
-gamma 0.95
-goal_reward 1
-wall_states   ; every cell is a state, so "before" and "after" share state numbers
-grid
-........G
-.........
-.........
-{}
-.........
-...S.....
-)",
-      blocking ? "Example 8.2 (Figure 8.4)" : "Example 8.3 (Figure 8.5)", name, wall_row);
-  return parse_gridworld_map(text, "dyna_maze");
+  throw InvalidOption(
+      fmt::format("DynaMazeVariant = {}: allowed: 0 to 4", static_cast<int>(variant)));
 }
 
 FiniteMdp dyna_maze(DynaMazeVariant variant) {
@@ -239,5 +155,65 @@ FiniteMdp open_gridworld(int n) {
   builder.set_terminal(goal).set_start(0).set_grid(std::move(layout));
   return std::move(builder).build();  // moves the names and the grid into the model
 }
+
+// In the catalogue (catalogue.hpp), in course order.
+namespace {
+const ProblemRegistrar registrar_gridworld_3_5{
+    {.name = "gridworld-3.5",
+     .description = "S&B Ex. 3.5: 5x5, A->A' +10, B->B' +5",
+     .build = [] { return sutton_barto_gridworld_3_5(); },
+     .large = false,
+     .order = 10}};
+const ProblemRegistrar registrar_gridworld_4_1{{.name = "gridworld-4.1",
+                                                .description = "S&B Ex. 4.1: 4x4, -1 a move",
+                                                .build = [] { return small_gridworld_4_1(); },
+                                                .large = false,
+                                                .order = 20}};
+const ProblemRegistrar registrar_windy{{.name = "windy",
+                                        .description = "S&B Ex. 6.5: windy 7x10",
+                                        .build = [] { return windy_gridworld(); },
+                                        .large = false,
+                                        .order = 70}};
+const ProblemRegistrar registrar_windy_king{
+    {.name = "windy-king",
+     .description = "S&B Exer. 6.9: king's moves",
+     .build =
+         [] {
+           return windy_gridworld({.king_moves = true, .stay = false, .stochastic_wind = false});
+         },
+     .large = false,
+     .order = 80}};
+const ProblemRegistrar registrar_windy_stochastic{
+    {.name = "windy-stochastic",
+     .description = "S&B Exer. 6.10: stochastic wind",
+     .build =
+         [] {
+           return windy_gridworld({.king_moves = true, .stay = false, .stochastic_wind = true});
+         },
+     .large = false,
+     .order = 90}};
+const ProblemRegistrar registrar_cliff{{.name = "cliff",
+                                        .description = "S&B Ex. 6.6: cliff walking 4x12",
+                                        .build = [] { return cliff_walking(); },
+                                        .large = false,
+                                        .order = 100}};
+const ProblemRegistrar registrar_frozenlake_4x4{
+    {.name = "frozenlake-4x4",
+     .description = "Gymnasium FrozenLake-v1, slippery",
+     .build = [] { return frozen_lake({.size = 4, .slippery = true}); },
+     .large = false,
+     .order = 130}};
+const ProblemRegistrar registrar_frozenlake_8x8{
+    {.name = "frozenlake-8x8",
+     .description = "Gymnasium FrozenLake-v1 8x8",
+     .build = [] { return frozen_lake({.size = 8, .slippery = true}); },
+     .large = false,
+     .order = 140}};
+const ProblemRegistrar registrar_dyna_maze{{.name = "dyna-maze",
+                                            .description = "S&B Ex. 8.1: Dyna maze 6x9",
+                                            .build = [] { return dyna_maze(); },
+                                            .large = false,
+                                            .order = 160}};
+}  // namespace
 
 }  // namespace rl::mdp

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "mdp/catalogue.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
 
@@ -217,5 +218,14 @@ FiniteMdp inverted_pendulum(InvertedPendulumOptions options) {
   b.set_gamma(o.gamma);
   return b.build();
 }
+
+// In the catalogue (catalogue.hpp), in course order.
+namespace {
+const ProblemRegistrar registrar{{.name = "pendulum",
+                                  .description = "Pendulum-v1 in 51x51 bins, u = +-2",
+                                  .build = [] { return inverted_pendulum(); },
+                                  .large = true,
+                                  .order = 180}};
+}  // namespace
 
 }  // namespace rl::mdp

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "mdp/catalogue.hpp"
 #include "mdp/errors.hpp"
 
 namespace rl::mdp {
@@ -196,5 +197,14 @@ FiniteMdp jacks_car_rental(JacksCarRentalOptions options) {
   b.set_gamma(0.9);
   return b.build();
 }
+
+// In the catalogue (catalogue.hpp), in course order.
+namespace {
+const ProblemRegistrar registrar{{.name = "jacks-car-rental",
+                                  .description = "S&B Ex. 4.2: 2 locations x 20 cars",
+                                  .build = [] { return jacks_car_rental(); },
+                                  .large = true,
+                                  .order = 40}};
+}  // namespace
 
 }  // namespace rl::mdp

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "mdp/catalogue.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
 
@@ -121,5 +122,14 @@ FiniteMdp maximization_bias_model(MaximizationBiasOptions options) {
   b.set_gamma(1.0);
   return b.build();
 }
+
+// In the catalogue (catalogue.hpp), in course order.
+namespace {
+const ProblemRegistrar registrar{{.name = "max-bias",
+                                  .description = "S&B Ex. 6.7: A/B, mean rewards",
+                                  .build = [] { return maximization_bias_model(); },
+                                  .large = false,
+                                  .order = 110}};
+}  // namespace
 
 }  // namespace rl::mdp

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "mdp/catalogue.hpp"
 #include "mdp/errors.hpp"
 
 namespace rl::mdp {
@@ -71,5 +72,20 @@ FiniteMdp random_walk(RandomWalkOptions options) {
 FiniteMdp random_walk_19() {
   return random_walk({.states = 19, .left_reward = -1.0, .right_reward = 1.0});
 }
+
+// In the catalogue (catalogue.hpp), in course order.
+namespace {
+const ProblemRegistrar registrar_random_walk{
+    {.name = "random-walk",
+     .description = "S&B Ex. 6.2: 5 states, +1 on the right",
+     .build = [] { return random_walk(); },
+     .large = false,
+     .order = 50}};
+const ProblemRegistrar registrar_random_walk_19{{.name = "random-walk-19",
+                                                 .description = "S&B Fig. 7.2: 19 states, -1 / +1",
+                                                 .build = [] { return random_walk_19(); },
+                                                 .large = false,
+                                                 .order = 60}};
+}  // namespace
 
 }  // namespace rl::mdp

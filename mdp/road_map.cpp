@@ -2,6 +2,7 @@
 #include "mdp/road_map.hpp"
 
 #include <utility>
+#include "mdp/catalogue.hpp"
 
 namespace rl::mdp {
 
@@ -24,5 +25,14 @@ FiniteMdp road_map_problem() {
   b.set_gamma(1.0);
   return b.build();
 }
+
+// In the catalogue (catalogue.hpp), in course order.
+namespace {
+const ProblemRegistrar registrar{{.name = "road-map",
+                                  .description = "lecture Deep RL II: L -> M -> R",
+                                  .build = [] { return road_map_problem(); },
+                                  .large = false,
+                                  .order = 170}};
+}  // namespace
 
 }  // namespace rl::mdp

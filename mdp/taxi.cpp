@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "mdp/catalogue.hpp"
 #include "mdp/errors.hpp"
 
 namespace rl::mdp {
@@ -161,5 +162,14 @@ FiniteMdp taxi_problem() {
   b.set_gamma(0.99);
   return b.build();
 }
+
+// In the catalogue (catalogue.hpp), in course order.
+namespace {
+const ProblemRegistrar registrar{{.name = "taxi",
+                                  .description = "Gymnasium Taxi-v3",
+                                  .build = [] { return taxi_problem(); },
+                                  .large = false,
+                                  .order = 150}};
+}  // namespace
 
 }  // namespace rl::mdp

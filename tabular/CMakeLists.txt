@@ -1,1 +1,1 @@
-rl_add_module_from_folder(tabular DEPS rl::mdp)
+rl_add_module_from_folder(tabular REGISTERS DEPS rl::mdp)

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "tabular/learner_registry.hpp"
+
 namespace rl::tabular {
 namespace {
 const DoubleQLearningOptions& checked(const DoubleQLearningOptions& o) {
@@ -24,5 +26,25 @@ DoubleQLearning::DoubleQLearning(LegalActions legal, DoubleQLearningOptions opti
       alpha1_(options.alpha, legal_.num_states(), legal_.num_actions()),
       alpha2_(options.alpha, legal_.num_states(), legal_.num_actions()),
       epsilon_(options.epsilon(0)) {}
+
+// In the registry of learners (learner_registry.hpp), for lessons that pick one by name.
+namespace {
+const LearnerRegistrar registrar{
+    {.name = "double-q",
+     .title = "Double Q-learning",
+     .formula =
+         [](const LearnerSettings&) {
+           return std::string(
+               "Q1(S,A) <- Q1(S,A) + alpha [ R + gamma Q2(S', argmax_a Q1(S',a)) - Q1(S,A) ]   "
+               "(6.10)");
+         },
+     .make =
+         [](const mdp::Environment& env, const LearnerSettings& s) {
+           return AnyLearner(
+               DoubleQLearning(env, {.alpha = s.alpha, .gamma = s.gamma, .epsilon = s.epsilon}));
+         },
+     .order = 40,
+     .on_policy = false}};
+}  // namespace
 
 }  // namespace rl::tabular

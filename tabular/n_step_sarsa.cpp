@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "tabular/learner_registry.hpp"
+
 namespace rl::tabular {
 namespace {
 const NStepSarsaOptions& checked(const NStepSarsaOptions& o) {
@@ -106,5 +108,25 @@ Update NStepSarsa::update(const Transition& t, Action next_action) {
   first.count = static_cast<int>(last_updates_.size());
   return first;
 }
+
+// In the registry of learners (learner_registry.hpp), for lessons that pick one by name.
+namespace {
+const LearnerRegistrar registrar{
+    {.name = "n-step-sarsa",
+     .title = "n-step SARSA",
+     .formula =
+         [](const LearnerSettings& s) {
+           return fmt::format(
+               "G = R_t+1 + ... + gamma^{} R_t+{} + gamma^{} Q(S_t+{},A_t+{})   (7.4), n = {}",
+               s.n - 1, s.n, s.n, s.n, s.n, s.n);
+         },
+     .make =
+         [](const mdp::Environment& env, const LearnerSettings& s) {
+           return AnyLearner(NStepSarsa(
+               env, {.n = s.n, .alpha = s.alpha, .gamma = s.gamma, .epsilon = s.epsilon}));
+         },
+     .order = 50,
+     .on_policy = true}};
+}  // namespace
 
 }  // namespace rl::tabular

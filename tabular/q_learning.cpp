@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "tabular/learner_registry.hpp"
+
 namespace rl::tabular {
 namespace {
 const QLearningOptions& checked(const QLearningOptions& o) {
@@ -22,5 +24,24 @@ QLearning::QLearning(LegalActions legal, QLearningOptions options)
       q_(ActionValues::Constant(legal_.num_states(), legal_.num_actions(), options.initial_q)),
       alpha_(options.alpha, legal_.num_states(), legal_.num_actions()),
       epsilon_(options.epsilon(0)) {}
+
+// In the registry of learners (learner_registry.hpp), for lessons that pick one by name.
+namespace {
+const LearnerRegistrar registrar{
+    {.name = "q-learning",
+     .title = "Q-learning",
+     .formula =
+         [](const LearnerSettings&) {
+           return std::string(
+               "Q(S,A) <- Q(S,A) + alpha [ R + gamma max_a Q(S',a) - Q(S,A) ]   (6.8)");
+         },
+     .make =
+         [](const mdp::Environment& env, const LearnerSettings& s) {
+           return AnyLearner(
+               QLearning(env, {.alpha = s.alpha, .gamma = s.gamma, .epsilon = s.epsilon}));
+         },
+     .order = 30,
+     .on_policy = false}};
+}  // namespace
 
 }  // namespace rl::tabular

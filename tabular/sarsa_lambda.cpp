@@ -4,6 +4,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include <fmt/format.h>
+
+#include "tabular/learner_registry.hpp"
+
 namespace rl::tabular {
 namespace {
 const SarsaLambdaOptions& checked(const SarsaLambdaOptions& o) {
@@ -62,5 +66,29 @@ Update SarsaLambda::update(const Transition& t, Action next_action) {
   }
   return u;
 }
+
+// In the registry of learners (learner_registry.hpp), for lessons that pick one by name.
+namespace {
+const LearnerRegistrar registrar{
+    {.name = "sarsa-lambda",
+     .title = "SARSA(lambda)",
+     .formula =
+         [](const LearnerSettings& s) {
+           return fmt::format(
+               "delta = R + gamma Q(S',A') - Q(S,A);  Q += alpha delta e;  e <- gamma lambda e   "
+               "(12.7), lambda = {:g}, replacing traces",
+               s.lambda);
+         },
+     .make =
+         [](const mdp::Environment& env, const LearnerSettings& s) {
+           return AnyLearner(SarsaLambda(env, {.lambda = s.lambda,
+                                               .trace = TraceKind::Replacing,
+                                               .alpha = s.alpha,
+                                               .gamma = s.gamma,
+                                               .epsilon = s.epsilon}));
+         },
+     .order = 60,
+     .on_policy = true}};
+}  // namespace
 
 }  // namespace rl::tabular

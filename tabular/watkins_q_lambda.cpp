@@ -3,6 +3,10 @@
 #include <cmath>
 #include <utility>
 
+#include <fmt/format.h>
+
+#include "tabular/learner_registry.hpp"
+
 namespace rl::tabular {
 namespace {
 const WatkinsQLambdaOptions& checked(const WatkinsQLambdaOptions& o) {
@@ -63,5 +67,29 @@ Update WatkinsQLambda::update(const Transition& t) {
   }
   return u;
 }
+
+// In the registry of learners (learner_registry.hpp), for lessons that pick one by name.
+namespace {
+const LearnerRegistrar registrar{
+    {.name = "q-lambda",
+     .title = "Watkins's Q(lambda)",
+     .formula =
+         [](const LearnerSettings& s) {
+           return fmt::format(
+               "delta = R + gamma max_a Q(S',a) - Q(S,A);  e cut after exploratory actions   "
+               "(12.10), lambda = {:g}, replacing traces",
+               s.lambda);
+         },
+     .make =
+         [](const mdp::Environment& env, const LearnerSettings& s) {
+           return AnyLearner(WatkinsQLambda(env, {.lambda = s.lambda,
+                                                  .trace = TraceKind::Replacing,
+                                                  .alpha = s.alpha,
+                                                  .gamma = s.gamma,
+                                                  .epsilon = s.epsilon}));
+         },
+     .order = 70,
+     .on_policy = false}};
+}  // namespace
 
 }  // namespace rl::tabular

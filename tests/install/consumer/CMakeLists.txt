@@ -1,5 +1,5 @@
 # A student's project elsewhere, linking the installed toolkit.
-cmake_minimum_required(VERSION 3.21)
+cmake_minimum_required(VERSION 3.24)
 project(consumer LANGUAGES CXX)
 find_package(RLToolkit REQUIRED)
 add_executable(consumer main.cpp)
