@@ -35,6 +35,12 @@ foreach(src ${lesson_sources})
   list(APPEND RL_LESSON_BODIES ${body})
   if(NOT stem STREQUAL "tour")
     list(APPEND RL_LESSON_NAMES ${lesson})
+    # Installed as rl::lesson_<name>: a project that links it and adds its own learner, agent or
+    # problem gets the lesson with those registered too (see tests/install/learner).
+    target_include_directories(${body} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+      $<INSTALL_INTERFACE:include/rl>)
+    set_target_properties(${body} PROPERTIES EXPORT_NAME ${stem})
+    set_property(GLOBAL APPEND PROPERTY RL_INSTALLED_TARGETS ${body})
   endif()
 endforeach()
 

@@ -7,7 +7,8 @@ file(READ ${README} readme)
 string(REGEX MATCH "<!-- lesson-catalogue:begin -->\n(.*)<!-- lesson-catalogue:end -->" found "${readme}")
 set(actual "${CMAKE_MATCH_1}")
 if(NOT actual STREQUAL expected)
-  message(FATAL_ERROR "README.md's lesson catalogue is out of date. Run "
-    "`scripts/update-lesson-catalogue.sh build/<preset>` (it writes the output of "
-    "`tour --markdown` between the lesson-catalogue markers), or paste this table there:\n${expected}")
+  message(FATAL_ERROR "README.md's lesson catalogue is out of date. From the repository root, run\n"
+    "  scripts/update-lesson-catalogue.sh ${BUILD_DIR}\n"
+    "(it writes the output of `tour --markdown` between the lesson-catalogue markers), or paste "
+    "this table there:\n${expected}")
 endif()
