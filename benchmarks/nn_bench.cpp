@@ -4,7 +4,7 @@
 //   cmake --preset release -B build/release && cmake --build build/release --target bench-nn &&
 //   build/release/bin/bench-nn
 //
-// The target is ≥ 13,500 environment steps/s of DQN with one batch-64 update per step,
+// The bar is ≥ 13,500 environment steps/s of DQN with one batch-64 update per step,
 // i.e. a budget of 74 µs per step for everything (acting, environment, replay, update).
 //
 // BM_Update/<batch>: one training update as the brief defines it: forward of the batch, MSE

@@ -1,6 +1,6 @@
 // Speed of rl::planning: random playouts, MCTS simulations, minimax and alpha-beta.
 //
-// The peer is OpenSpiel's C++ core measured on the same machine (issue 7): MCTSBot with one
+// The reference is OpenSpiel's C++ core measured on the same machine: MCTSBot with one
 // random rollout per simulation, uct_c = 2, 10,000 simulations: 1.98e5 simulations/s from the
 // 7×6 Connect Four start and 1.13e6/s from the tic-tac-toe start; AlphaBetaSearch solves
 // tic-tac-toe in 0.97 ms; a plain walk over all 549,946 tic-tac-toe nodes takes 19 ms.

@@ -1,4 +1,3 @@
-// API-READY
 // CartPole-v1 (Barto, Sutton & Anderson 1983; Gymnasium's classic_control/cartpole.py).
 //
 // A pole hinged on a cart that moves on a frictionless track. State = observation =

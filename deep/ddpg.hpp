@@ -24,7 +24,7 @@
 // both networks, γ 0.99, τ 0.005, Gaussian noise 0.1 of the half range, 1000 random steps. With
 // them (release build, test episodes of the mean action after every 1,000 steps), seeds 1–5
 // reached a 100-episode test mean ≥ −200 after 5,000, 6,000, 6,000, 5,000 and 4,000 steps
-// (the target: within 30,000); bench-offpolicy measured ≈3,300 steps/s.
+// (the bar set for it: within 30,000); bench-offpolicy measured ≈3,300 steps/s.
 #pragma once
 
 #include <Eigen/Core>

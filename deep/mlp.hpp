@@ -1,5 +1,3 @@
-// API-READY
-//
 // A multilayer perceptron: dense layers, each followed by ReLU, tanh or the identity, with the
 // backward pass written out so a student can read backpropagation.
 //

@@ -1,5 +1,5 @@
-// The trainer of the policy-gradient and actor-critic methods, in the thesis's style
-// (../shared/course/thesis-deep-rl-physics-simulations.txt, §3.5): training runs for a number of
+// The trainer of the policy-gradient and actor-critic methods, in the style of the thesis
+// "Deep Reinforcement Learning in Physics-Based Simulations" (§3.5): training runs for a number of
 // epochs of a fixed number of environment steps; after each epoch the policy is tested, without
 // exploration, on a separate environment for a number of test episodes; the best test score
 // (mean ± standard deviation over the test episodes) is tracked; and every epoch is one row of a

@@ -1,7 +1,7 @@
 // lesson-actor-critic: off-policy actor-critic methods for continuous actions on Pendulum-v1
 // (Lillicrap et al. 2016, DDPG; Fujimoto et al. 2018, TD3; Haarnoja et al. 2018, SAC), and the
-// thesis's comparison of on- and off-policy methods (../shared/course/thesis-deep-rl-physics-
-// simulations.txt, §3.6).
+// comparison of on- and off-policy methods in the thesis "Deep Reinforcement Learning in
+// Physics-Based Simulations" (§3.6).
 //
 // Sections: training DDPG, TD3 and SAC with test checkpoints (mean action, no noise); their test
 // curves in one chart; the learned value V(s) = Q(s, μ(s)) over (θ, θ̇) as a heat grid and the

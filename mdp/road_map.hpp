@@ -1,5 +1,5 @@
-// The road map of the course lecture "Deep RL Part II" (background planning by backward
-// induction, ../shared/course/lecture-deep-rl-part2.txt).
+// The road map of the course lecture "Deep Reinforcement Learning Part II" (background planning
+// by backward induction).
 //
 // Three places L, M, R with deterministic roads; the episode ends on reaching R. The rewards are
 // minus the driving costs:

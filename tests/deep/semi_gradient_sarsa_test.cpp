@@ -1,5 +1,5 @@
 // Semi-gradient SARSA (S&B eq. 10.1): a hand-computed update, the terminal target, ties,
-// ε-greedy, the episode loop, and the target: Mountain Car solved (< 200 steps per
+// ε-greedy, the episode loop, and S&B Fig 10.2's result: Mountain Car solved (< 200 steps per
 // episode on average) within 500 episodes.
 #include "deep/semi_gradient_sarsa.hpp"
 
@@ -113,7 +113,7 @@ TEST(SemiGradientSarsa, EpisodeLoopReportsEveryUpdate) {
   EXPECT_LE(e.steps, 200);
 }
 
-// The target: with tile coding (8 tilings of 8×8, α = 0.5/8, ε = 0, zero initial values
+// S&B Fig 10.2's result: with tile coding (8 tilings of 8×8, α = 0.5/8, ε = 0, zero initial values
 // as in S&B Fig 10.2), Mountain Car is solved within 500 episodes: the mean length of the last
 // 100 of 500 episodes is below 200 steps. Measured with this code over seeds 0–4: 113–118 steps
 // with the book's unlimited episodes and 113–122 with Gymnasium's 200-step limit. The bound 150

@@ -123,8 +123,8 @@ TEST(ValueIteration, TwoThreadsGiveIdenticalResults) {
 TEST(ValueIteration, OpenGridworldSynchronousSweepCount) {
   // Deterministic shortest path with −1 a step: after k synchronous sweeps from 0 a state at
   // distance d has its final value once k ≥ d, so with the farthest state at 2(N−1) the last
-  // change happens in sweep 2(N−1) and sweep 2N−1 is the first with Δ = 0 (the peer's 199
-  // sweeps for N = 100).
+  // change happens in sweep 2(N−1) and sweep 2N−1 is the first with Δ = 0 (199 sweeps for
+  // N = 100, as AI-Toolbox's ValueIteration also takes).
   const auto mdp = mdp::open_gridworld(20);
   const ValueIterationResult r = value_iteration(mdp, {.gamma = 0.99, .theta = 1e-6});
   EXPECT_EQ(r.sweeps, 39);
