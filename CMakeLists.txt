@@ -34,7 +34,9 @@ if(RL_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
-# Modules. mdp is the base; planning stands alone; lessons use everything.
+# Modules. core is the base of all; mdp the base of the algorithms; planning stands alone;
+# lessons use everything.
+add_subdirectory(core)
 add_subdirectory(mdp)
 add_subdirectory(bandits)
 add_subdirectory(tabular)

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "mdp/rng.hpp"
-#include "mdp/types.hpp"
+#include "core/rng.hpp"
+#include "core/types.hpp"
 
 namespace rl::bandits {
 

@@ -11,8 +11,8 @@
 
 #include <fmt/core.h>
 
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::bandits {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "bandits/agent.hpp"
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::bandits {
 

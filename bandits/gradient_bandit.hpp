@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "bandits/agent.hpp"
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::bandits {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::bandits {
 

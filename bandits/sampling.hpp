@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "mdp/rng.hpp"
-#include "mdp/types.hpp"
+#include "core/rng.hpp"
+#include "core/types.hpp"
 
 namespace rl::bandits {
 

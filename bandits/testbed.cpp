@@ -5,7 +5,7 @@
 
 #include <fmt/core.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::bandits {
 

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "bandits/sampling.hpp"
-#include "mdp/rng.hpp"
-#include "mdp/types.hpp"
+#include "core/rng.hpp"
+#include "core/types.hpp"
 
 namespace rl::bandits {
 

@@ -14,7 +14,7 @@
 
 #include "bandits/agent.hpp"
 #include "bandits/sampling.hpp"
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::bandits {
 

@@ -13,7 +13,7 @@
 #include "bandits/agents.hpp"
 #include "bandits/experiment.hpp"
 #include "bandits/testbed.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

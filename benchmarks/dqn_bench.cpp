@@ -25,7 +25,7 @@
 #include "deep/dqn.hpp"
 #include "deep/losses.hpp"
 #include "deep/optimizers.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

@@ -18,7 +18,7 @@
 #include "deep/pendulum.hpp"
 #include "deep/semi_gradient_sarsa.hpp"
 #include "deep/tile_coding.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

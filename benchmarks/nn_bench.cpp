@@ -19,7 +19,7 @@
 #include "deep/losses.hpp"
 #include "deep/mlp.hpp"
 #include "deep/optimizers.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

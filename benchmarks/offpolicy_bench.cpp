@@ -16,7 +16,7 @@
 #include "deep/flush_denormals.hpp"
 #include "deep/sac.hpp"
 #include "deep/td3.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

@@ -19,7 +19,7 @@
 #include "deep/a2c.hpp"
 #include "deep/flush_denormals.hpp"
 #include "deep/ppo.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

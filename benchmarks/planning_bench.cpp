@@ -11,7 +11,7 @@
 
 #include <vector>
 
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/connect_four.hpp"
 #include "planning/mcts.hpp"

@@ -16,7 +16,7 @@
 
 #include "mdp/mdp_environment.hpp"
 #include "mdp/random_walk.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 #include "mdp/trajectory.hpp"
 #include "tabular/batch_prediction.hpp"
 #include "tabular/episode_loop.hpp"

@@ -20,7 +20,7 @@
 #include "deep/flush_denormals.hpp"
 #include "deep/reinforce.hpp"
 #include "deep/short_corridor.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "deep/option_check.hpp"
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::deep {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "deep/control_environments.hpp"
 #include "deep/control_render.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 

@@ -19,7 +19,7 @@
 #include <span>
 #include <vector>
 
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::deep {
 

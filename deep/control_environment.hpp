@@ -34,7 +34,7 @@
 #include <span>
 #include <string>
 
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::deep {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "deep/control_environment.hpp"
-#include "mdp/registry.hpp"
+#include "core/registry.hpp"
 
 namespace rl::deep {
 

@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 
 #include "deep/losses.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

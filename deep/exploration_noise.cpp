@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "deep/policy_heads.hpp"
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::deep {
 namespace {

@@ -17,7 +17,7 @@
 
 #include <Eigen/Core>
 
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::deep {
 

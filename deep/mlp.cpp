@@ -9,8 +9,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 

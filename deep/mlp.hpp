@@ -29,7 +29,7 @@
 #include <string_view>
 #include <vector>
 
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::deep {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "deep/flush_denormals.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

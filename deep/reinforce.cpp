@@ -9,8 +9,8 @@
 #include "deep/control_environments.hpp"
 #include "deep/flush_denormals.hpp"
 #include "deep/short_corridor.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 

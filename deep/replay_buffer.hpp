@@ -22,7 +22,7 @@
 #include <span>
 #include <vector>
 
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::deep {
 

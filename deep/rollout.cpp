@@ -7,7 +7,7 @@
 #include <string>
 
 #include "deep/control_environments.hpp"
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::deep {
 namespace {

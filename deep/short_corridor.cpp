@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::deep {
 

@@ -8,8 +8,8 @@
 
 #include "deep/control_environment.hpp"  // as_vector
 #include "deep/policy_heads.hpp"         // standard_normal
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

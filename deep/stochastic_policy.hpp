@@ -30,7 +30,7 @@
 
 #include "deep/control_environment.hpp"
 #include "deep/mlp.hpp"
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::deep {
 

@@ -8,8 +8,8 @@
 
 #include "deep/control_environments.hpp"
 #include "deep/policy_heads.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::deep {
 

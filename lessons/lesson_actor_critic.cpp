@@ -32,7 +32,7 @@
 #include "lessons/text/chart.hpp"
 #include "lessons/text/surface.hpp"
 #include "lessons/text/table.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

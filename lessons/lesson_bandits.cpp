@@ -26,8 +26,8 @@
 #include "lessons/text/progress.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

@@ -22,7 +22,7 @@
 #include "lessons/text/grid.hpp"
 #include "lessons/text/table.hpp"
 #include "mdp/gridworlds.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/clock.hpp"
 #include "planning/connect_four.hpp"

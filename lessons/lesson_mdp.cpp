@@ -25,7 +25,7 @@
 #include "mdp/gridworlds.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "mdp/policy.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 #include "mdp/trajectory.hpp"
 
 namespace rl::lessons {

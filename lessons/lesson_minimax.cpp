@@ -20,7 +20,7 @@
 #include "lessons/lesson_minimax.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/table.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/clock.hpp"
 #include "planning/connect_four.hpp"

@@ -33,8 +33,8 @@
 #include "lessons/text/chart.hpp"
 #include "lessons/text/surface.hpp"
 #include "lessons/text/table.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace {
 

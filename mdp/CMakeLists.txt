@@ -1,4 +1,4 @@
-rl_add_module_from_folder(mdp REGISTERS DEPS Eigen3::Eigen fmt::fmt)
+rl_add_module_from_folder(mdp REGISTERS DEPS rl::core Eigen3::Eigen fmt::fmt)
 
 # The catalogue's gridworlds are parsed from maps/*.txt, compiled in at build time.
 file(GLOB rl_map_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/maps/*.txt)

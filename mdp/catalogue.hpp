@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "mdp/finite_mdp.hpp"
-#include "mdp/registry.hpp"
+#include "core/registry.hpp"
 
 namespace rl::mdp {
 

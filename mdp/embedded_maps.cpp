@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::mdp {
 

@@ -8,7 +8,7 @@
 #include <span>
 #include <string>
 
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::mdp {
 

@@ -15,8 +15,8 @@
 
 #include <Eigen/Core>
 
-#include "mdp/errors.hpp"
-#include "mdp/types.hpp"
+#include "core/errors.hpp"
+#include "core/types.hpp"
 
 namespace rl::mdp {
 

@@ -7,7 +7,7 @@
 
 #include "mdp/catalogue.hpp"
 #include "mdp/embedded_maps.hpp"
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::mdp {
 

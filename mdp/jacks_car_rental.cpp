@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 
 #include "mdp/catalogue.hpp"
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::mdp {
 

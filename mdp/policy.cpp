@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace rl::mdp {
 

@@ -10,8 +10,8 @@
 
 #include <fmt/format.h>
 
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::mdp {
 

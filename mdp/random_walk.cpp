@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "mdp/catalogue.hpp"
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::mdp {
 

@@ -14,8 +14,8 @@
 #include <fmt/format.h>
 
 #include "mdp/environment.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/types.hpp"
+#include "core/errors.hpp"
+#include "core/types.hpp"
 
 namespace rl::mdp {
 

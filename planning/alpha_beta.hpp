@@ -23,7 +23,7 @@
 #include <optional>
 #include <vector>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/minimax.hpp"
 #include "planning/search.hpp"
 #include "planning/transposition_table.hpp"

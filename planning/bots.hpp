@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/game.hpp"
 #include "planning/mcts.hpp"

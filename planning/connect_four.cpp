@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::planning {
 

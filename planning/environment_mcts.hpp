@@ -27,8 +27,8 @@
 #include <vector>
 
 #include "mdp/environment.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "planning/clock.hpp"
 #include "planning/mcts_tree.hpp"
 

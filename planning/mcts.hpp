@@ -27,8 +27,8 @@
 #include <utility>
 #include <vector>
 
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "planning/clock.hpp"
 #include "planning/dirichlet.hpp"
 #include "planning/game.hpp"

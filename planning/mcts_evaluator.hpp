@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/game.hpp"
 #include "planning/rollout.hpp"
 

@@ -15,7 +15,7 @@
 #include <limits>
 #include <vector>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/search.hpp"
 
 namespace rl::planning {

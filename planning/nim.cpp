@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/zobrist.hpp"
 
 namespace rl::planning {

@@ -4,7 +4,7 @@
 #include <span>
 #include <vector>
 
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 #include "planning/game.hpp"
 
 namespace rl::planning {

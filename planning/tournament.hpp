@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 #include "planning/bots.hpp"
 #include "planning/game.hpp"
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace rl::planning {
 

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "tabular/dp_checks.hpp"
 #include "tabular/policy_improvement.hpp"
 

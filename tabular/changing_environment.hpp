@@ -24,7 +24,7 @@
 #include <utility>
 #include <vector>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "tabular/episode_loop.hpp"
 
 namespace rl::tabular {

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::tabular::detail {
 

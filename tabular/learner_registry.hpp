@@ -28,7 +28,7 @@
 
 #include "mdp/environment.hpp"
 #include "mdp/mdp_environment.hpp"
-#include "mdp/registry.hpp"
+#include "core/registry.hpp"
 #include "tabular/episode_loop.hpp"
 
 namespace rl::tabular {
@@ -129,7 +129,7 @@ struct LearnerEntry {
   bool on_policy = false;
 };
 
-// Registers an entry at start-up (mdp/registry.hpp). A name already taken makes the next
+// Registers an entry at start-up (core/registry.hpp). A name already taken makes the next
 // registered_learners() or find_learner() throw InvalidOption.
 using LearnerRegistrar = Registrar<LearnerEntry>;
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace rl::bandits {
 namespace {

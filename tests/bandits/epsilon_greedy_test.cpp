@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::bandits {
 namespace {

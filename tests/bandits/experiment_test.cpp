@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::bandits {
 namespace {

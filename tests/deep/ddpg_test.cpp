@@ -16,8 +16,8 @@
 
 #include "deep/cartpole.hpp"
 #include "deep/pendulum.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "deep/cartpole.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

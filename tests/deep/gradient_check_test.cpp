@@ -14,7 +14,7 @@
 #include <string>
 
 #include "deep/losses.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

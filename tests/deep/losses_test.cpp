@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::deep {
 namespace {

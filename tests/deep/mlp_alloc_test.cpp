@@ -25,7 +25,7 @@
 #include "deep/sac.hpp"
 #include "deep/short_corridor.hpp"
 #include "deep/td3.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define RL_COUNT_MALLOC 0

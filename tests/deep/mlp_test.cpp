@@ -17,8 +17,8 @@
 
 #include "deep/losses.hpp"
 #include "deep/optimizers.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "control_test_util.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

@@ -20,8 +20,8 @@
 
 #include "deep/cartpole.hpp"
 #include "deep/policy_heads.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "deep/n_step.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

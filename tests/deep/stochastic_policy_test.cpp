@@ -17,8 +17,8 @@
 
 #include "deep/gradient_check.hpp"
 #include "deep/policy_heads.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "deep/pendulum.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <set>
 
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

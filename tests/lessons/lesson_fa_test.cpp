@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace {
 

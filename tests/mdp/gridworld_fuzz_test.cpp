@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "mdp/gridworld_map.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace rl::mdp {
 namespace {

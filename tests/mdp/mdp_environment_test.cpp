@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace rl::mdp {
 namespace {

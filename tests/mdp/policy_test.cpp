@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/SparseLU>
 
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace rl::mdp {
 namespace {

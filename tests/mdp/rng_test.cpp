@@ -1,5 +1,5 @@
 // Seeding: SplitMix64 reference values, and streams that do not depend on the thread count.
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 #include <cstdint>
 #include <thread>

@@ -7,8 +7,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/minimax.hpp"
 #include "planning/perft.hpp"

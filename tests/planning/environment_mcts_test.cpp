@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "mdp/finite_mdp.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "mdp/road_map.hpp"

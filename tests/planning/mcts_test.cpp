@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/bots.hpp"
 #include "planning/connect_four.hpp"

@@ -6,7 +6,7 @@
 #include <array>
 #include <map>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/negamax.hpp"
 #include "planning/perft.hpp"

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/minimax.hpp"
 #include "planning/negamax.hpp"

@@ -6,7 +6,7 @@
 #include <array>
 #include <set>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/perft.hpp"
 
 namespace rl::planning {

@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "mdp/gridworlds.hpp"
 #include "mdp/road_map.hpp"
 #include "tabular/value_iteration.hpp"

@@ -8,7 +8,7 @@
 
 #include "mdp/finite_mdp.hpp"
 #include "mdp/policy.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 
 namespace rl::tabular::testing {
 

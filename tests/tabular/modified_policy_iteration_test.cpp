@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "dp_test_models.hpp"
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "mdp/gridworlds.hpp"
 #include "tabular/policy_iteration.hpp"
 #include "tabular/value_iteration.hpp"

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dp_test_models.hpp"
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "mdp/gridworlds.hpp"
 
 namespace rl::tabular {

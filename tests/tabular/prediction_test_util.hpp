@@ -10,7 +10,7 @@
 #include "mdp/finite_mdp.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "mdp/policy.hpp"
-#include "mdp/rng.hpp"
+#include "core/rng.hpp"
 #include "mdp/trajectory.hpp"
 #include "tabular/td_common.hpp"
 

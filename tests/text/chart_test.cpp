@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::text {
 namespace {
