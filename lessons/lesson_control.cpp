@@ -22,20 +22,21 @@
 
 #include <fmt/core.h>
 
+#include "core/errors.hpp"
+#include "core/rng.hpp"
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
+#include "lessons/cli/runs.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/grid.hpp"
 #include "lessons/text/table.hpp"
-#include "core/errors.hpp"
 #include "mdp/gridworld_map.hpp"
 #include "mdp/gridworlds.hpp"
 #include "mdp/maximization_bias.hpp"
 #include "mdp/mdp_environment.hpp"
-#include "core/rng.hpp"
-#include "mdp/worker_team.hpp"
 #include "tabular/double_q_learning.hpp"
 #include "tabular/episode_loop.hpp"
 #include "tabular/learner_registry.hpp"
@@ -48,10 +49,20 @@ namespace {
 using rl::Action;
 using rl::Rng;
 using rl::State;
+using rl::cli::for_each_run;
+using rl::cli::mean_of;
+using rl::cli::mean_of_range;
+using rl::cli::number;
+using rl::cli::smooth;
 using rl::mdp::ActionValues;
 using rl::mdp::FiniteMdp;
 using rl::tabular::EpisodeStats;
 using rl::tabular::StepInfo;
+
+// Pictures side by side, a blank line between rows.
+void print_pictures(rl::cli::Output& out, const std::vector<std::string>& blocks) {
+  rl::cli::print_blocks(out, blocks, {.blank_between = true});
+}
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -78,55 +89,6 @@ double or_default(double value, double fallback) {
 }
 int or_default(int value, int fallback) {
   return value > 0 ? value : fallback;
-}
-
-std::string number(double x) {
-  return fmt::format("{:g}", x);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Helpers
-
-// run(r) for r = 0 .. runs−1 on `threads` threads; the results in run order.
-template <class Result>
-std::vector<Result> for_each_run(int runs, int threads, const std::function<Result(int)>& run) {
-  std::vector<Result> results(static_cast<std::size_t>(runs));
-  rl::WorkerTeam team(std::max(1, std::min(threads, runs)));
-  const int parts = team.size();
-  team.run([&](int part) {
-    for (int r = part; r < runs; r += parts) results[static_cast<std::size_t>(r)] = run(r);
-  });
-  return results;
-}
-
-// The mean over runs of per-episode numbers, in run order.
-std::vector<double> mean_of(const std::vector<std::vector<double>>& per_run) {
-  std::vector<double> mean(per_run.front().size(), 0.0);
-  for (const std::vector<double>& run : per_run) {
-    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += run[i];
-  }
-  for (double& m : mean) m /= static_cast<double>(per_run.size());
-  return mean;
-}
-
-// Mean of y over a centred window of `width` points (shorter at the ends).
-std::vector<double> smooth(const std::vector<double>& y, int width) {
-  std::vector<double> out(y.size());
-  const int n = static_cast<int>(y.size());
-  for (int i = 0; i < n; ++i) {
-    const int lo = std::max(0, i - width / 2);
-    const int hi = std::min(n, lo + width);
-    double sum = 0.0;
-    for (int j = lo; j < hi; ++j) sum += y[static_cast<std::size_t>(j)];
-    out[static_cast<std::size_t>(i)] = sum / (hi - lo);
-  }
-  return out;
-}
-
-double mean_of_range(const std::vector<double>& y, std::size_t from, std::size_t to) {
-  double sum = 0.0;
-  for (std::size_t i = from; i < to; ++i) sum += y[i];
-  return sum / static_cast<double>(to - from);
 }
 
 // The arrow of a move action ("up" → ↑ / ^), or the action's name.
@@ -232,34 +194,6 @@ std::string path_summary(const Path& path, int max_steps) {
 }
 
 // Prints blocks side by side, as many on a line as fit in 100 columns.
-void print_blocks(rl::cli::Output& out, const std::vector<std::string>& blocks) {
-  auto width_of = [](const std::string& block) {
-    int width = 0;
-    for (std::size_t at = 0, nl; at < block.size(); at = nl + 1) {
-      nl = block.find('\n', at);
-      if (nl == std::string::npos) nl = block.size();
-      width = std::max(width, rl::text::display_width(block.substr(at, nl - at)));
-    }
-    return width;
-  };
-  std::vector<std::string> line;
-  int width = 0;
-  for (const std::string& block : blocks) {
-    const int w = width_of(block);
-    if (!line.empty() && width + 3 + w > 100) {
-      out.print(rl::text::side_by_side(line, 3));
-      out.line();
-      out.line();
-      line.clear();
-      width = 0;
-    }
-    width += (line.empty() ? 0 : 3) + w;
-    line.push_back(block);
-  }
-  if (!line.empty()) out.print(rl::text::side_by_side(line, 3));
-  out.line();
-  out.line();
-}
 
 // The greedy arrows of q, with ties shown as several arrows, except where every action ties (a
 // state never visited keeps Q_0 everywhere): those cells stay blank.
@@ -285,12 +219,12 @@ void print_q(rl::cli::Output& out, const FiniteMdp& mdp, const ActionValues& q,
   const int precision = v.cwiseAbs().maxCoeff() >= 10.0 ? 0 : 1;
   const std::vector<std::uint16_t> arrows = learned_arrows(mdp, q);
   out.grid_csv("greedy w.r.t. Q, " + what, rl::cli::policy_cells(mdp, arrows));
-  print_blocks(out,
-               {out.value_grid_block(shape, rl::cli::values_on_grid(mdp, v),
-                                     {.title = "max_a Q(s,a), " + what, .precision = precision},
-                                     rl::cli::value_cells(mdp, v)),
-                rl::text::render_policy_grid(shape, arrows, "greedy w.r.t. Q (blank: all tie)",
-                                             out.style())});
+  print_pictures(out,
+                 {out.value_grid_block(shape, rl::cli::values_on_grid(mdp, v),
+                                       {.title = "max_a Q(s,a), " + what, .precision = precision},
+                                       rl::cli::value_cells(mdp, v)),
+                  rl::text::render_policy_grid(shape, arrows, "greedy w.r.t. Q (blank: all tie)",
+                                               out.style())});
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -366,7 +300,7 @@ void print_windy(rl::cli::Output& out, const Settings& s) {
                          path.reached_terminal ? fmt::format("after {} more it reaches G:", more)
                                                : fmt::format("after {} more it still does", more)));
   }
-  print_blocks(out, {render_path(mdp, path, "the greedy path", out)});
+  print_pictures(out, {render_path(mdp, path, "the greedy path", out)});
   out.line(fmt::format("  greedy path: {} (the shortest path takes 15 steps)",
                        path_summary(path, 1000)));
   out.line(fmt::format("  episode {}: {} steps, exploring with epsilon = {}", episodes, last_steps,
@@ -570,7 +504,7 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
     pictures.push_back(
         render_path(mdp, paths[i], methods[i].name + "'s most common greedy path", out));
   }
-  print_blocks(out, pictures);
+  print_pictures(out, pictures);
   out.notice(
       "Q-learning learns the optimal path right along the cliff (13 steps), but it learns the "
       "values of the greedy policy while it behaves epsilon-greedily, so now and then an "
@@ -774,7 +708,7 @@ void print_map(rl::cli::Output& out, const Settings& s, const rl::mdp::Gridworld
   print_q(out, mdp, first.q, fmt::format("run 1 after {} episodes", episodes));
   const int max_path = std::max(100, 4 * mdp.num_states());
   const Path path = greedy_path(mdp, first.q, rl::derive_seed(stream, 1u << 20), max_path);
-  print_blocks(out, {render_path(mdp, path, "one greedy episode (run 1)", out)});
+  print_pictures(out, {render_path(mdp, path, "one greedy episode (run 1)", out)});
   out.line("  greedy episode: " + path_summary(path, max_path));
   if (truncated > 0) {
     out.line(fmt::format("  {} of {} episodes were stopped at the {}-step limit", truncated,

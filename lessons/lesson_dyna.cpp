@@ -18,25 +18,26 @@
 #include <limits>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include <fmt/core.h>
 
+#include "core/errors.hpp"
+#include "core/rng.hpp"
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
+#include "lessons/cli/runs.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/grid.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
-#include "core/errors.hpp"
 #include "mdp/gridworld_map.hpp"
 #include "mdp/gridworlds.hpp"
 #include "mdp/mdp_environment.hpp"
-#include "core/rng.hpp"
 #include "tabular/changing_environment.hpp"
 #include "tabular/dyna_q.hpp"
 #include "tabular/dyna_q_plus.hpp"
@@ -49,6 +50,11 @@ namespace {
 using rl::Action;
 using rl::Rng;
 using rl::State;
+using rl::cli::block_width;
+using rl::cli::fill_each_run;
+using rl::cli::mean_of_runs;
+using rl::cli::number;
+using rl::cli::print_blocks;
 using rl::mdp::FiniteMdp;
 using rl::mdp::MdpEnvironment;
 using rl::tabular::DynaQ;
@@ -104,67 +110,8 @@ std::string styled(const rl::cli::Output& out, std::string s) {
   return rl::text::to_ascii(s);
 }
 
-std::string number(double x) {
-  return fmt::format("{:g}", x);
-}
-
-// The vectors that run(r, result) fills for r = 0 .. runs−1 (each `size` entries, zeroed), the
-// runs spread over `threads` threads.
-std::vector<std::vector<double>> per_run(
-    int runs, int size, int threads, const std::function<void(int, std::vector<double>&)>& run) {
-  std::vector<std::vector<double>> results(static_cast<std::size_t>(runs),
-                                           std::vector<double>(static_cast<std::size_t>(size)));
-  const int workers = std::max(1, std::min(threads, runs));
-  auto work = [&](int part) {
-    for (int r = part; r < runs; r += workers) run(r, results[static_cast<std::size_t>(r)]);
-  };
-  std::vector<std::thread> pool;
-  for (int part = 1; part < workers; ++part) pool.emplace_back(work, part);
-  work(0);
-  for (std::thread& t : pool) t.join();
-  return results;
-}
-
-// Their mean, summed in run order, so it does not depend on the thread count.
-std::vector<double> mean_over_runs(int runs, int size, int threads,
-                                   const std::function<void(int, std::vector<double>&)>& run) {
-  std::vector<double> mean(static_cast<std::size_t>(size), 0.0);
-  for (const std::vector<double>& r : per_run(runs, size, threads, run)) {
-    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += r[i];
-  }
-  for (double& m : mean) m /= static_cast<double>(runs);
-  return mean;
-}
-
 Rng run_rng(const rl::cli::Output& out, std::uint64_t curve, int run) {
   return Rng(rl::derive_seed(rl::derive_seed(out.seed(), curve), static_cast<std::uint64_t>(run)));
-}
-
-int block_width(const std::string& block) {
-  int width = 0;
-  for (const std::string& line : rl::text::split_lines(block)) {
-    width = std::max(width, rl::text::display_width(line));
-  }
-  return width;
-}
-
-// Prints blocks side by side, as many on a line as fit in 100 columns.
-void print_blocks(rl::cli::Output& out, const std::vector<std::string>& blocks) {
-  std::vector<std::string> line;
-  int width = 0;
-  for (const std::string& block : blocks) {
-    const int w = block_width(block);
-    if (!line.empty() && width + 4 + w > 100) {
-      out.print(rl::text::side_by_side(line, 4));
-      out.line();
-      line.clear();
-      width = 0;
-    }
-    width += (line.empty() ? 0 : 4) + w;
-    line.push_back(block);
-  }
-  if (!line.empty()) out.print(rl::text::side_by_side(line, 4));
-  out.line();
 }
 
 // The states with d0(s) > 0.
@@ -300,7 +247,7 @@ StepsCurve steps_per_episode(const rl::cli::Output& out, const FiniteMdp& mdp,
                              int max_steps, int threads) {
   std::vector<int> truncated_per_run(static_cast<std::size_t>(runs), 0);
   StepsCurve c;
-  c.mean = mean_over_runs(runs, episodes, threads, [&](int r, std::vector<double>& steps) {
+  c.mean = mean_of_runs(runs, episodes, threads, [&](int r, std::vector<double>& steps) {
     MdpEnvironment env(mdp);
     Rng rng =
         run_rng(out, kStepsPerEpisode + static_cast<std::uint64_t>(options.planning_steps), r);
@@ -443,14 +390,16 @@ void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, d
   };
   const rl::text::GridShape shape = rl::cli::grid_shape(p.mdp);
   auto policies = [&](int episode, int steps0, int stepsn) {
-    print_blocks(out, {out.policy_grid_block(
-                           shape, policy_arrows(p.mdp, plain.q()),
-                           fmt::format("n = 0 after episode {} ({} steps)", episode, steps0),
-                           rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, plain.q()))),
-                       out.policy_grid_block(
-                           shape, policy_arrows(p.mdp, planner.q()),
-                           fmt::format("n = {} after episode {} ({} steps)", n, episode, stepsn),
-                           rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, planner.q())))});
+    print_blocks(
+        out,
+        {out.policy_grid_block(shape, policy_arrows(p.mdp, plain.q()),
+                               fmt::format("n = 0 after episode {} ({} steps)", episode, steps0),
+                               rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, plain.q()))),
+         out.policy_grid_block(
+             shape, policy_arrows(p.mdp, planner.q()),
+             fmt::format("n = {} after episode {} ({} steps)", n, episode, stepsn),
+             rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, planner.q())))},
+        {.gap = 4});
   };
   for (int e = 1; e <= s.episodes; ++e) {
     tracing = out.trace() && e <= shown;
@@ -545,9 +494,11 @@ void print_changing_maze(rl::cli::Output& out, const ChangingMaze& m, const Sett
                      "tried in an observed\n"
                      "    state are planned too, as leading back to it with reward 0 (the "
                      "book's footnote)."));
-  print_blocks(out, {layout(before, fmt::format("steps 1-{}", m.switch_step), out.style()),
-                     layout(after, fmt::format("steps {}-{}", m.switch_step + 1, m.total_steps),
-                            out.style())});
+  print_blocks(
+      out,
+      {layout(before, fmt::format("steps 1-{}", m.switch_step), out.style()),
+       layout(after, fmt::format("steps {}-{}", m.switch_step + 1, m.total_steps), out.style())},
+      {.gap = 4});
 
   const rl::tabular::ChangingEnvironmentOptions change{.total_steps = m.total_steps,
                                                        .switch_step = m.switch_step};
@@ -557,7 +508,7 @@ void print_changing_maze(rl::cli::Output& out, const ChangingMaze& m, const Sett
   const int states = before.num_states();
   const int actions = before.num_actions();
   const std::vector<double> dyna =
-      mean_over_runs(s.runs, m.total_steps, s.threads, [&](int r, std::vector<double>& result) {
+      mean_of_runs(s.runs, m.total_steps, s.threads, [&](int r, std::vector<double>& result) {
         MdpEnvironment env_before(before);
         MdpEnvironment env_after(after);
         Rng rng = run_rng(out, curve, r);
@@ -570,7 +521,7 @@ void print_changing_maze(rl::cli::Output& out, const ChangingMaze& m, const Sett
             rl::tabular::cumulative_reward_with_change(env_before, env_after, agent, rng, change);
       });
   const std::vector<double> plus =
-      mean_over_runs(s.runs, m.total_steps, s.threads, [&](int r, std::vector<double>& result) {
+      mean_of_runs(s.runs, m.total_steps, s.threads, [&](int r, std::vector<double>& result) {
         MdpEnvironment env_before(before);
         MdpEnvironment env_after(after);
         Rng rng = run_rng(out, curve + 1, r);
@@ -705,7 +656,7 @@ void print_prioritized_sweeping(rl::cli::Output& out, const Settings& s, double 
     const int optimal = steps_to_terminal(maze)[static_cast<std::size_t>(start)];
     // Per run: the backups of Dyna-Q and of prioritized sweeping (NaN: not within the limit).
     const std::vector<std::vector<double>> counts =
-        per_run(runs, 2, s.threads, [&](int r, std::vector<double>& result) {
+        fill_each_run(runs, 2, s.threads, [&](int r, std::vector<double>& result) {
           MdpEnvironment env(maze);
           auto until_optimal = [&](auto& agent, Rng& rng) {
             for (int e = 0; e < kMaxEpisodes; ++e) {

@@ -18,26 +18,27 @@
 #include <limits>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
+#include "core/errors.hpp"
+#include "core/rng.hpp"
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
+#include "lessons/cli/runs.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/grid.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
 #include "mdp/blackjack.hpp"
-#include "core/errors.hpp"
 #include "mdp/gridworld_map.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "mdp/policy.hpp"
-#include "core/rng.hpp"
 #include "tabular/episode_loop.hpp"
 #include "tabular/mc_exploring_starts.hpp"
 #include "tabular/mc_prediction.hpp"
@@ -57,6 +58,10 @@ using rl::mdp::TabularPolicy;
 using rl::mdp::Values;
 namespace bj = rl::mdp::blackjack;
 using Clock = std::chrono::steady_clock;
+using rl::cli::print_blocks;
+
+// Pictures side by side, a blank line between rows and after the last.
+constexpr rl::cli::BlockLayout kBlocks{.gap = 4, .blank_between = true, .blank_after = true};
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kBookValue = -0.27726;  // Example 5.4: the book's value of the state
@@ -216,31 +221,6 @@ std::string panel_name(bool usable) {
 }
 
 // Several rendered blocks, side by side while they fit in 100 columns, then on the next row.
-void print_blocks(rl::cli::Output& out, const std::vector<std::string>& blocks) {
-  std::vector<std::string> row;
-  int width = 0;
-  for (const std::string& block : blocks) {
-    int block_width = 0;
-    for (const std::string& line : rl::text::split_lines(block)) {
-      block_width = std::max(block_width, rl::text::display_width(line));
-    }
-    if (!row.empty() && width + 4 + block_width > 100) {
-      out.print(rl::text::side_by_side(row, 4));
-      out.line();
-      out.line();
-      row.clear();
-      width = 0;
-    }
-    width += (row.empty() ? 0 : 4) + block_width;
-    row.push_back(block);
-  }
-  if (!row.empty()) {
-    out.print(rl::text::side_by_side(row, 4));
-    out.line();
-  }
-  out.line();
-}
-
 // The error of V against the exact values over the 200 decision states: RMS and largest.
 struct Error {
   double rms = 0.0;
@@ -353,7 +333,8 @@ void print_figure_5_1(rl::cli::Output& out, const Blackjack& bjk, const Settings
           {value_grid(out, fmt::format("{}: MC after {}", panel_name(usable), with_commas(games)),
                       usable, v),
            value_grid(out, say(fmt::format("{}: exact v_π", panel_name(usable))), usable,
-                      bjk.v_stick20)});
+                      bjk.v_stick20)},
+          kBlocks);
     }
     const Error err = error_over_hands(v, bjk.v_stick20);
     say.line(fmt::format("  after {} games: RMS error {:.3f}, largest {:.3f} (over the 200 states)",
@@ -450,15 +431,17 @@ void print_figure_5_2(rl::cli::Output& out, const Blackjack& bjk, const Settings
     hand_policy_csv(out, say(fmt::format("{}: π* (value iteration)", name)), usable,
                     [&](State x) { return optimal[x].front(); });
     print_blocks(
-        out, {hand_grid(say(fmt::format("{}: π from MC ES", name)), usable,
-                        [&](State x) {
-                          const Action a = es.policy[static_cast<std::size_t>(x)];
-                          return letter(a) + (optimal.contains(x, a) ? " " : "*");
-                        }),
-              hand_grid(say(fmt::format("{}: π* (value iteration)", name)), usable,
-                        [&](State x) { return letter(optimal[x].front()) + " "; }),
-              value_grid(out, say(fmt::format("{}: max_a Q, MC ES", name)), usable, es.v),
-              value_grid(out, say(fmt::format("{}: exact v*", name)), usable, bjk.optimal.values)});
+        out,
+        {hand_grid(say(fmt::format("{}: π from MC ES", name)), usable,
+                   [&](State x) {
+                     const Action a = es.policy[static_cast<std::size_t>(x)];
+                     return letter(a) + (optimal.contains(x, a) ? " " : "*");
+                   }),
+         hand_grid(say(fmt::format("{}: π* (value iteration)", name)), usable,
+                   [&](State x) { return letter(optimal[x].front()) + " "; }),
+         value_grid(out, say(fmt::format("{}: max_a Q, MC ES", name)), usable, es.v),
+         value_grid(out, say(fmt::format("{}: exact v*", name)), usable, bjk.optimal.values)},
+        kBlocks);
   }
   const Error err = error_over_hands(es.v, bjk.optimal.values);
   say.line(fmt::format("  MC ES chose the optimal action in {} of the 200 states.", agree));
@@ -608,9 +591,8 @@ ErrorCurves importance_sampling_errors(const Blackjack& bjk, const FiniteMdp& fr
                                        std::uint64_t seed) {
   const TabularPolicy behaviour = TabularPolicy::uniform(bjk.model);
   const std::size_t n = static_cast<std::size_t>(s.is_episodes);
-  std::vector<std::vector<double>> per_run(static_cast<std::size_t>(s.runs),
-                                           std::vector<double>(2 * n, 0.0));
-  auto run = [&](int r) {
+  // Each run's squared errors: the ordinary estimator's n, then the weighted one's n.
+  auto run = [&](int r, std::vector<double>& errors) {
     rl::mdp::MdpEnvironment env(from_start);
     rl::tabular::OffPolicyMcPrediction ordinary(
         bjk.stick20, behaviour,
@@ -619,7 +601,6 @@ ErrorCurves importance_sampling_errors(const Blackjack& bjk, const FiniteMdp& fr
         bjk.stick20, behaviour,
         {.sampling = rl::tabular::ImportanceSampling::Weighted, .gamma = bjk.gamma});
     Rng rng = rl::make_rng(seed, static_cast<std::uint64_t>(r));
-    std::vector<double>& errors = per_run[static_cast<std::size_t>(r)];
     for (std::size_t e = 0; e < n; ++e) {
       // Both estimators learn from the same games (the loop of tabular/episode_loop.hpp by hand).
       State x = env.reset(rng);
@@ -638,14 +619,8 @@ ErrorCurves importance_sampling_errors(const Blackjack& bjk, const FiniteMdp& fr
       errors[n + e] = ew * ew;
     }
   };
-  const int workers = std::max(1, std::min(s.threads, s.runs));
-  auto work = [&](int part) {
-    for (int r = part; r < s.runs; r += workers) run(r);
-  };
-  std::vector<std::thread> pool;
-  for (int part = 1; part < workers; ++part) pool.emplace_back(work, part);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  const std::vector<std::vector<double>> per_run =
+      rl::cli::fill_each_run(s.runs, static_cast<int>(2 * n), s.threads, run);
 
   ErrorCurves curves{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
   for (const std::vector<double>& errors : per_run) {  // in run order: any thread count
@@ -944,7 +919,8 @@ void print_map(rl::cli::Output& out, const MapProblem& p, const Settings& s) {
             visited(on)),
        grid(max_q(mdp, es.q()), es_q, fmt::format("MC ES: max Q, π ({} optimal)", es_agree),
             visited(es)),
-       grid(exact.values, exact.q, "exact v*, π* (value iteration)", [](State) { return true; })});
+       grid(exact.values, exact.q, "exact v*, π* (value iteration)", [](State) { return true; })},
+      kBlocks);
   say.line("  No arrow: a state where no action was ever tried (its values are still 0).");
   say.line(fmt::format("  on-policy: {} episodes truncated, {:.3f} s; MC ES: {} truncated.",
                        truncated, on_seconds, es_truncated));

@@ -16,15 +16,17 @@
 #include <limits>
 #include <span>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <fmt/core.h>
 
+#include "core/rng.hpp"
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
+#include "lessons/cli/runs.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/grid.hpp"
 #include "lessons/text/table.hpp"
@@ -33,7 +35,6 @@
 #include "mdp/mdp_environment.hpp"
 #include "mdp/policy.hpp"
 #include "mdp/random_walk.hpp"
-#include "core/rng.hpp"
 #include "mdp/trajectory.hpp"
 #include "tabular/batch_prediction.hpp"
 #include "tabular/episode_loop.hpp"
@@ -50,6 +51,8 @@ namespace {
 using rl::Action;
 using rl::Rng;
 using rl::State;
+using rl::cli::mean_of_runs;
+using rl::cli::number;
 using rl::mdp::FiniteMdp;
 using rl::mdp::Values;
 using rl::tabular::Update;
@@ -82,28 +85,6 @@ enum Experiment : std::uint64_t {
 // ---------------------------------------------------------------------------------------------
 // Helpers
 
-// The mean over `runs` runs of the vector that run(r, result) fills (result has `size` entries,
-// zeroed). Runs are spread over `threads` threads and summed in run order afterwards.
-std::vector<double> mean_over_runs(int runs, int size, int threads,
-                                   const std::function<void(int, std::vector<double>&)>& run) {
-  std::vector<std::vector<double>> results(static_cast<std::size_t>(runs),
-                                           std::vector<double>(static_cast<std::size_t>(size)));
-  const int workers = std::max(1, std::min(threads, runs));
-  auto work = [&](int part) {
-    for (int r = part; r < runs; r += workers) run(r, results[static_cast<std::size_t>(r)]);
-  };
-  std::vector<std::thread> pool;
-  for (int part = 1; part < workers; ++part) pool.emplace_back(work, part);
-  work(0);
-  for (std::thread& t : pool) t.join();
-  std::vector<double> mean(static_cast<std::size_t>(size), 0.0);
-  for (const std::vector<double>& r : results) {
-    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += r[i];
-  }
-  for (double& m : mean) m /= static_cast<double>(runs);
-  return mean;
-}
-
 // sqrt of the mean squared error over the non-terminal states (S&B's "RMS error, averaged over
 // states").
 double rms_error(const FiniteMdp& mdp, const Values& v, const Values& truth) {
@@ -131,34 +112,6 @@ rl::mdp::Transition step_of(const rl::mdp::Episode& ep, int t) {
 rl::mdp::Episode walk_episode(rl::mdp::MdpEnvironment& env, Rng& rng) {
   return rl::mdp::run_episode(
       env, [](State, Rng&) { return Action{0}; }, rng, 1'000'000);
-}
-
-std::string number(double x) {
-  return fmt::format("{:g}", x);
-}
-
-// Prints blocks side by side, as many on a line as fit in 100 columns.
-void print_blocks(rl::cli::Output& out, const std::vector<std::string>& blocks) {
-  std::vector<std::string> line;
-  int width = 0;
-  for (const std::string& block : blocks) {
-    int block_width = 0;
-    for (std::size_t at = 0, nl; at < block.size(); at = nl + 1) {
-      nl = block.find('\n', at);
-      if (nl == std::string::npos) nl = block.size();
-      block_width = std::max(block_width, rl::text::display_width(block.substr(at, nl - at)));
-    }
-    if (!line.empty() && width + 4 + block_width > 100) {
-      out.print(rl::text::side_by_side(line, 4));
-      out.line();
-      line.clear();
-      width = 0;
-    }
-    width += (line.empty() ? 0 : 4) + block_width;
-    line.push_back(block);
-  }
-  if (!line.empty()) out.print(rl::text::side_by_side(line, 4));
-  out.line();
 }
 
 // α = 0.05, 0.10, ..., 1 (0.1, 0.2, ..., 1 with --quick).
@@ -293,12 +246,14 @@ std::vector<double> rms_curve(const FiniteMdp& walk, const Values& truth, double
                               std::uint64_t stream) {
   const int n = walk.num_states();
   const int points = episodes + 1;
-  return mean_over_runs(runs, points, threads, [&](int r, std::vector<double>& rms) {
+  return mean_of_runs(runs, points, threads, [&](int r, std::vector<double>& rms) {
     rl::mdp::MdpEnvironment env(walk);
     Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
     rl::tabular::TdZero td0(n, {.alpha = alpha, .gamma = gamma, .initial_value = 0.5});
-    rl::tabular::McPrediction mc(
-        n, {.visits = rl::tabular::Visits::Every, .alpha = alpha, .gamma = gamma, .initial_value = 0.5});
+    rl::tabular::McPrediction mc(n, {.visits = rl::tabular::Visits::Every,
+                                     .alpha = alpha,
+                                     .gamma = gamma,
+                                     .initial_value = 0.5});
     rms[0] = rms_error(walk, td ? td0.v() : mc.v(), truth);
     for (int e = 1; e < points; ++e) {
       if (td) {
@@ -389,7 +344,7 @@ void print_batch(rl::cli::Output& out, const FiniteMdp& walk, const Values& trut
   const std::uint64_t stream = rl::derive_seed(out.seed(), kBatch);
   // Per run: RMS of batch TD after each episode, then RMS of batch MC, then the sweeps made.
   const std::vector<double> result =
-      mean_over_runs(s.runs, 2 * points + 2, s.threads, [&](int r, std::vector<double>& res) {
+      mean_of_runs(s.runs, 2 * points + 2, s.threads, [&](int r, std::vector<double>& res) {
         rl::mdp::MdpEnvironment env(walk);
         Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
         rl::tabular::BatchPrediction td(n, {.method = rl::tabular::BatchMethod::Td,
@@ -528,7 +483,7 @@ void print_n_step(rl::cli::Output& out, const FiniteMdp& walk19, const Values& t
     const int n = ns[i];
     const std::uint64_t stream = rl::derive_seed(out.seed(), kNStep + i);
     sweep.rms.push_back(
-        mean_over_runs(s.runs, num_alphas, s.threads, [&](int r, std::vector<double>& res) {
+        mean_of_runs(s.runs, num_alphas, s.threads, [&](int r, std::vector<double>& res) {
           rl::mdp::MdpEnvironment env(walk19);
           for (int a = 0; a < num_alphas; ++a) {
             Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
@@ -577,7 +532,7 @@ void print_td_lambda(rl::cli::Output& out, const FiniteMdp& walk19, const Values
     // Per run: the RMS of every α with accumulating traces, then with replacing traces. Both
     // kinds see the same episodes (the walk does not depend on the learner).
     const std::vector<double> both =
-        mean_over_runs(s.runs, 2 * num_alphas, s.threads, [&](int r, std::vector<double>& res) {
+        mean_of_runs(s.runs, 2 * num_alphas, s.threads, [&](int r, std::vector<double>& res) {
           rl::mdp::MdpEnvironment env(walk19);
           for (int k = 0; k < 2; ++k) {
             for (int a = 0; a < num_alphas; ++a) {
@@ -761,9 +716,12 @@ void print_grid(rl::cli::Output& out, const GridProblem& p, const Settings& s) {
     }
     return worst;
   };
-  print_blocks(out, {grid(p.truth, "exact v_pi", ""),
-                     grid(td.v(), "TD(0)", fmt::format(", max error {:.2f}", max_error(td.v()))),
-                     grid(mc.v(), "MC", fmt::format(", max error {:.2f}", max_error(mc.v())))});
+  rl::cli::print_blocks(
+      out,
+      {grid(p.truth, "exact v_pi", ""),
+       grid(td.v(), "TD(0)", fmt::format(", max error {:.2f}", max_error(td.v()))),
+       grid(mc.v(), "MC", fmt::format(", max error {:.2f}", max_error(mc.v())))},
+      {.gap = 4});
   int unvisited = 0;
   for (State x = 0; x < p.mdp.num_states(); ++x) {
     if (!p.mdp.is_terminal(x) && !visited[static_cast<std::size_t>(x)]) ++unvisited;
@@ -841,11 +799,10 @@ void preview_td(rl::cli::Output& out) {
   std::vector<rl::text::Series> series;
   for (const bool td : {true, false}) {
     const double alpha = td ? 0.1 : 0.02;
-    rl::text::Series line{
-        .name = fmt::format("{} alpha={}", td ? "TD(0)" : "MC", number(alpha)),
-        .y = rms_curve(walk, truth, 1.0, td, alpha, 100, 100, 2,
-                       rl::derive_seed(out.seed(), kRmsCurves + (td ? 1 : 4))),
-        .x = {}};
+    rl::text::Series line{.name = fmt::format("{} alpha={}", td ? "TD(0)" : "MC", number(alpha)),
+                          .y = rms_curve(walk, truth, 1.0, td, alpha, 100, 100, 2,
+                                         rl::derive_seed(out.seed(), kRmsCurves + (td ? 1 : 4))),
+                          .x = {}};
     for (std::size_t e = 0; e < line.y.size(); ++e) line.x.push_back(static_cast<double>(e));
     series.push_back(std::move(line));
   }
