@@ -59,9 +59,9 @@ using rl::mdp::FiniteMdp;
 using rl::tabular::EpisodeStats;
 using rl::tabular::StepInfo;
 
-// Pictures side by side, a blank line between rows.
+// Pictures side by side, a blank line between rows and after the last.
 void print_pictures(rl::cli::Output& out, const std::vector<std::string>& blocks) {
-  rl::cli::print_blocks(out, blocks, {.blank_between = true});
+  rl::cli::print_blocks(out, blocks, {.blank_between = true, .blank_after = true});
 }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
