@@ -12,8 +12,10 @@
 // The peer (AI-Toolbox's sparse ValueIteration on the same gridworld, γ = 0.99, tolerance 1e-6,
 // one thread, measured on this machine): 5.2e8 backups/s, 199 sweeps and 15 ms for N = 100,
 // 599 sweeps and 0.42 s for N = 300.
+#include <atomic>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include <benchmark/benchmark.h>
 
@@ -118,6 +120,38 @@ BENCHMARK(BM_EvaluationSweep_Random)
     ->ArgNames({"threads"})
     ->Args({1})
     ->Args({2})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// --- A busy machine: the same sweeps while another thread spins on one core. ---------------
+//
+// On a machine shared with other work a sweep split over threads must not wait for a part whose
+// thread has no core: 2 threads should stay at least as fast as 1 (target ≥ 0.9×).
+
+// A thread that keeps one core busy from construction to destruction.
+class BusyCore {
+ public:
+  BusyCore()
+      : spinner_([this] {
+          while (!stop_.load(std::memory_order_relaxed)) benchmark::ClobberMemory();
+        }) {}
+  ~BusyCore() { stop_.store(true, std::memory_order_relaxed); }
+  BusyCore(const BusyCore&) = delete;
+  BusyCore& operator=(const BusyCore&) = delete;
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::jthread spinner_;  // declared last: joined before stop_ is destroyed
+};
+
+void BM_ValueIterationSweepBusy_Grid(benchmark::State& state) {
+  const FiniteMdp& mdp = gridworld(static_cast<int>(state.range(0)));
+  const BusyCore busy;
+  value_iteration_sweeps(state, mdp, static_cast<int>(state.range(1)), SweepMode::Synchronous);
+}
+BENCHMARK(BM_ValueIterationSweepBusy_Grid)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{100, 300}, {1, 2}})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 

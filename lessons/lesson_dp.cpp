@@ -37,6 +37,7 @@
 #include "mdp/gridworlds.hpp"
 #include "mdp/jacks_car_rental.hpp"
 #include "tabular/backward_induction.hpp"
+#include "tabular/dp_backup.hpp"
 #include "tabular/modified_policy_iteration.hpp"
 #include "tabular/policy_evaluation.hpp"
 #include "tabular/policy_improvement.hpp"
@@ -251,16 +252,14 @@ void print_blocks(const Context& c, const std::vector<std::string>& blocks, int 
 
 // --- Tracing one backup --------------------------------------------------------------------
 
-// "r + γ Σ p v(s')" of pair k under v, spelled out (at most three successors).
-std::string spelled_q(const FiniteMdp& mdp, int k, const Values& v, double gamma,
+// "r + γ Σ p v(s')" of pair k = (s,a) under v, spelled out (at most three successors).
+std::string spelled_q(const FiniteMdp& mdp, State s, int k, const Values& v, double gamma,
                       const std::string& v_name) {
   std::string sum;
   int shown = 0;
-  double expected = 0.0;
   const auto outcomes = mdp.pair_outcomes(k);
   for (const rl::mdp::Outcome& o : outcomes) {
     const double vn = o.terminal ? 0.0 : v[o.next];
-    expected += o.prob * vn;
     if (shown < 3) {
       sum += fmt::format("{}{}{}({})={:.2f}", sum.empty() ? "" : " + ",
                          o.prob == 1.0 ? "" : fmt::format("{:.3g}·", o.prob), v_name,
@@ -271,7 +270,7 @@ std::string spelled_q(const FiniteMdp& mdp, int k, const Values& v, double gamma
   if (shown > 3) sum += fmt::format(" + … ({} more)", shown - 3);
   if (outcomes.empty()) sum = "0";
   return fmt::format("{:.2f} + {}·[{}] = {:.2f}", mdp.pair_reward(k), gamma_text(gamma), sum,
-                     mdp.pair_reward(k) + gamma * expected);
+                     rl::tabular::expected_update(mdp, v, gamma, s, mdp.pair_action(k)));
 }
 
 // The expected update of s (eq. 4.5) from v_k to v_{k+1}.
@@ -283,7 +282,7 @@ void trace_expectation(const Context& c, const FiniteMdp& mdp, const TabularPoli
     const Action a = mdp.pair_action(pair);
     if (pi.prob(s, a) == 0.0) continue;
     c.line(fmt::format("      π({})={:.3g}  {}", mdp.action_name(a), pi.prob(s, a),
-                       spelled_q(mdp, pair, before, gamma, fmt::format("v_{}", k - 1))));
+                       spelled_q(mdp, s, pair, before, gamma, fmt::format("v_{}", k - 1))));
   }
   c.line(fmt::format("      v_{}({}) = {:.4f}   (was {:.4f})", k, mdp.state_name(s), after[s],
                      before[s]));
@@ -296,7 +295,7 @@ void trace_optimality(const Context& c, const FiniteMdp& mdp, const Values& befo
                      mdp.state_name(s), k - 1));
   for (int pair = mdp.pair_begin(s); pair < mdp.pair_end(s); ++pair) {
     c.line(fmt::format("      {:<8} {}", mdp.action_name(mdp.pair_action(pair)),
-                       spelled_q(mdp, pair, before, gamma, fmt::format("v_{}", k - 1))));
+                       spelled_q(mdp, s, pair, before, gamma, fmt::format("v_{}", k - 1))));
   }
   c.line(fmt::format("      v_{}({}) = {:.4f}   (was {:.4f})", k, mdp.state_name(s), after[s],
                      before[s]));

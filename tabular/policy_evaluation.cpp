@@ -9,10 +9,10 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "tabular/dp_checks.hpp"
+#include "tabular/parallel_sweep.hpp"
 #include "tabular/sweep_model.hpp"
-#include "tabular/thread_team.hpp"
 
 namespace rl::tabular {
 
@@ -187,9 +187,8 @@ IterativePolicyEvaluation::IterativePolicyEvaluation(const FiniteMdp& mdp,
                                                      const EvaluationOptions& options,
                                                      Values initial)
     : IterativePolicyEvaluation(mdp, policy, options, std::move(initial),
-                                options.mode == SweepMode::InPlace
-                                    ? sweep_order(mdp, options.order)
-                                    : std::vector<State>{}) {}
+                                options.mode == SweepMode::InPlace ? sweep_order(mdp, options.order)
+                                                                   : std::vector<State>{}) {}
 
 IterativePolicyEvaluation::IterativePolicyEvaluation(const FiniteMdp& mdp,
                                                      const TabularPolicy& policy,
@@ -204,11 +203,7 @@ IterativePolicyEvaluation::IterativePolicyEvaluation(const FiniteMdp& mdp,
   for (State t : mdp.terminal_states()) v_[t] = 0.0;
   if (options.mode == SweepMode::Synchronous) {
     next_ = v_;
-    if (options.threads > 1) {
-      team_ = std::make_unique<ThreadTeam>(options.threads);
-      bounds_ = split_rows(chain_.state_begin, options.threads);
-      part_delta_.assign(static_cast<std::size_t>(options.threads), PartResult{});
-    }
+    parallel_ = std::make_unique<ParallelSweep>(chain_.state_begin, options.threads);
   } else if (order_.size() != static_cast<std::size_t>(mdp.num_states())) {
     throw InvalidModel(fmt::format("evaluate_policy: the sweep order has {} states, expected {}",
                                    order_.size(), mdp.num_states()));
@@ -237,18 +232,12 @@ double IterativePolicyEvaluation::sweep() {
     }
     delta = sweep_in_place(ordered_, gamma, w_.data());
     values_stale_ = true;
-  } else if (!team_) {
-    delta = sweep_synchronous(chain_, gamma, v_.data(), next_.data(), 0, chain_.num_states());
-    v_.swap(next_);
   } else {
-    // The same sweep split by state ranges: each thread reads v_k and writes its own v_{k+1}(s).
+    // v_{k+1} from v_k, split by state ranges over options.threads threads (one range on one).
     const double* v = v_.data();
     double* out = next_.data();
-    team_->run([&](int part) {
-      const auto p = static_cast<std::size_t>(part);
-      part_delta_[p].value = sweep_synchronous(chain_, gamma, v, out, bounds_[p], bounds_[p + 1]);
-    });
-    for (const PartResult& part : part_delta_) delta = std::max(delta, part.value);
+    delta = parallel_->run(
+        [&](int begin, int end) { return sweep_synchronous(chain_, gamma, v, out, begin, end); });
     v_.swap(next_);
   }
   ++sweeps_;

@@ -12,9 +12,10 @@
 
 #include "tabular/dp_types.hpp"
 #include "tabular/sweep_model.hpp"
-#include "tabular/thread_team.hpp"
 
 namespace rl::tabular {
+
+class ParallelSweep;
 
 struct EvaluationOptions {
   double gamma = 1.0;        // discount, [0, 1]
@@ -86,9 +87,7 @@ class IterativePolicyEvaluation {
   mutable bool values_stale_ = false;  // w_ is newer than v_
   bool values_changed_ = true;         // v_ may differ from w_ (start, or values() handed out)
   void sync_values() const;
-  std::unique_ptr<ThreadTeam> team_;
-  std::vector<int> bounds_;  // state ranges of the threads
-  std::vector<PartResult> part_delta_;
+  std::unique_ptr<ParallelSweep> parallel_;  // synchronous sweeps: the state ranges, the threads
   int sweeps_ = 0;
 };
 

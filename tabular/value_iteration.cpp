@@ -1,5 +1,5 @@
 // Value iteration: synchronous (optionally over several threads) or in-place sweeps over the
-// packed model.
+// packed model, one bellman_optimality_backup per state.
 #include "tabular/value_iteration.hpp"
 
 #include <algorithm>
@@ -9,47 +9,23 @@
 
 #include <fmt/format.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
+#include "tabular/dp_backup.hpp"
 #include "tabular/dp_checks.hpp"
+#include "tabular/parallel_sweep.hpp"
 #include "tabular/policy_improvement.hpp"
 #include "tabular/sweep_model.hpp"
-#include "tabular/thread_team.hpp"
 
 namespace rl::tabular {
 
 namespace {
-
-// The Bellman optimality backup of one state (eq. 4.10), reading v:
-//   max_a [ r(s,a) + γ Σ_s' p(s'|s,a) v(s') ]
-// Terminal states have no pairs; their value stays 0.
-inline double backup(const SweepModel& m, double gamma, const double* v, State s) {
-  const int* pair_begin = m.state_pair_begin.data();
-  const double* reward = m.pair_reward.data();
-  const State* next = m.outcome_next.data();
-  if (pair_begin[s] == pair_begin[s + 1]) return 0.0;
-  double best = -std::numeric_limits<double>::infinity();
-  if (m.deterministic) {  // one successor per pair, p = 1: q(s,a) = r(s,a) + γ v(s')
-    for (int k = pair_begin[s]; k < pair_begin[s + 1]; ++k) {
-      best = std::max(best, reward[k] + gamma * v[next[k]]);
-    }
-    return best;
-  }
-  const int* outcome_begin = m.pair_outcome_begin.data();
-  const double* prob = m.outcome_prob.data();
-  for (int k = pair_begin[s]; k < pair_begin[s + 1]; ++k) {
-    double expected = 0.0;  // Σ_s' p(s'|s,a) v(s')
-    for (int j = outcome_begin[k]; j < outcome_begin[k + 1]; ++j) expected += prob[j] * v[next[j]];
-    best = std::max(best, reward[k] + gamma * expected);
-  }
-  return best;
-}
 
 // One synchronous sweep over the states [begin, end): out = B v there; returns max |Δ|.
 double sweep_synchronous(const SweepModel& m, double gamma, const double* v, double* out, int begin,
                          int end) {
   double delta = 0.0;
   for (State s = begin; s < end; ++s) {
-    const double value = backup(m, gamma, v, s);
+    const double value = bellman_optimality_backup(m, v, gamma, s);  // eq. 4.10
     delta = std::max(delta, std::abs(value - v[s]));
     out[s] = value;
   }
@@ -61,7 +37,7 @@ double sweep_in_place(const SweepModel& m, double gamma, double* v,
                       const std::vector<State>& order) {
   double delta = 0.0;
   for (const State s : order) {
-    const double value = backup(m, gamma, v, s);
+    const double value = bellman_optimality_backup(m, v, gamma, s);  // eq. 4.10
     delta = std::max(delta, std::abs(value - v[s]));
     v[s] = value;
   }
@@ -136,11 +112,7 @@ ValueIteration::ValueIteration(const FiniteMdp& mdp, const ValueIterationOptions
   for (State t : mdp.terminal_states()) v_[t] = 0.0;
   if (options.mode == SweepMode::Synchronous) {
     next_ = v_;
-    if (options.threads > 1) {
-      team_ = std::make_unique<ThreadTeam>(options.threads);
-      bounds_ = split_rows(model_.state_pair_begin, options.threads);
-      part_delta_.assign(static_cast<std::size_t>(options.threads), PartResult{});
-    }
+    parallel_ = std::make_unique<ParallelSweep>(model_.state_pair_begin, options.threads);
   } else {
     order_ = sweep_order(mdp, options.order);
   }
@@ -153,18 +125,12 @@ double ValueIteration::sweep() {
   double delta = 0.0;
   if (options_.mode == SweepMode::InPlace) {
     delta = sweep_in_place(model_, gamma, v_.data(), order_);
-  } else if (!team_) {
-    delta = sweep_synchronous(model_, gamma, v_.data(), next_.data(), 0, model_.num_states());
-    v_.swap(next_);
   } else {
-    // The same sweep split by state ranges: each thread reads v_k and writes its own v_{k+1}(s).
+    // v_{k+1} from v_k, split by state ranges over options.threads threads (one range on one).
     const double* v = v_.data();
     double* out = next_.data();
-    team_->run([&](int part) {
-      const auto p = static_cast<std::size_t>(part);
-      part_delta_[p].value = sweep_synchronous(model_, gamma, v, out, bounds_[p], bounds_[p + 1]);
-    });
-    for (const PartResult& part : part_delta_) delta = std::max(delta, part.value);
+    delta = parallel_->run(
+        [&](int begin, int end) { return sweep_synchronous(model_, gamma, v, out, begin, end); });
     v_.swap(next_);
   }
   ++sweeps_;

@@ -10,11 +10,13 @@
 #include <memory>
 #include <vector>
 
+#include "tabular/dp_backup.hpp"
 #include "tabular/dp_types.hpp"
 #include "tabular/sweep_model.hpp"
-#include "tabular/thread_team.hpp"
 
 namespace rl::tabular {
+
+class ParallelSweep;
 
 struct ValueIterationOptions {
   double gamma = 1.0;        // discount, [0, 1]
@@ -62,11 +64,9 @@ class ValueIteration {
   ValueIterationOptions options_;
   SweepModel model_;
   Values v_;
-  Values next_;               // v_{k+1} of a synchronous sweep
-  std::vector<State> order_;  // in-place visiting order
-  std::unique_ptr<ThreadTeam> team_;
-  std::vector<int> bounds_;  // state ranges of the threads
-  std::vector<PartResult> part_delta_;
+  Values next_;                              // v_{k+1} of a synchronous sweep
+  std::vector<State> order_;                 // in-place visiting order
+  std::unique_ptr<ParallelSweep> parallel_;  // synchronous sweeps: the state ranges, the threads
   int sweeps_ = 0;
 };
 
@@ -90,7 +90,8 @@ Values lower_bound_values(const FiniteMdp& mdp, double gamma);
 // V₀ as chosen by `initial`.
 Values initial_values(const FiniteMdp& mdp, InitialValues initial, double gamma);
 
-// One synchronous optimality backup B v (eq. 4.10 applied once to every state).
+// One synchronous optimality backup B v (eq. 4.10 applied once to every state; the backup of one
+// state is in tabular/dp_backup.hpp).
 Values bellman_optimality_backup(const FiniteMdp& mdp, const Values& v, double gamma);
 
 // θ = ε(1−γ)/(2γ): stopping when max |Δ| < θ makes the greedy policy ε-optimal and the values
