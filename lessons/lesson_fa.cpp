@@ -34,7 +34,7 @@
 #include "lessons/text/table.hpp"
 #include "mdp/errors.hpp"
 #include "mdp/rng.hpp"
-#include "tabular/thread_team.hpp"
+#include "mdp/worker_team.hpp"
 
 namespace rl::lessons {
 
@@ -521,7 +521,7 @@ void print_alpha_curves(rl::cli::Output& out, const Settings& s, double extra_al
   for (std::size_t k = 0; k < alphas.size(); ++k) {
     const std::uint64_t stream = rl::derive_seed(out.seed(), kAlphaCurves + k);
     std::vector<std::vector<double>> per_run(static_cast<std::size_t>(runs));
-    rl::tabular::ThreadTeam team(std::max(1, std::min(s.threads, runs)));
+    rl::WorkerTeam team(std::max(1, std::min(s.threads, runs)));
     const int parts = team.size();
     team.run([&](int part) {
       for (int r = part; r < runs; r += parts) {
