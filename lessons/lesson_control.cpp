@@ -50,10 +50,12 @@ using rl::Action;
 using rl::Rng;
 using rl::State;
 using rl::cli::for_each_run;
+using rl::cli::learned_arrows;
 using rl::cli::mean_of;
 using rl::cli::mean_of_range;
 using rl::cli::number;
 using rl::cli::smooth;
+using rl::cli::state_values;
 using rl::mdp::ActionValues;
 using rl::mdp::FiniteMdp;
 using rl::tabular::EpisodeStats;
@@ -124,19 +126,6 @@ rl::tabular::TraceLabels trace_labels(const FiniteMdp& mdp, const rl::cli::Outpu
           .precision = 2};
 }
 
-// max_a Q(s, a) over the legal actions (0 for terminal states).
-rl::mdp::Values state_values(const FiniteMdp& mdp, const ActionValues& q) {
-  rl::mdp::Values v = rl::mdp::Values::Zero(mdp.num_states());
-  for (State s = 0; s < mdp.num_states(); ++s) {
-    const auto legal = mdp.legal_actions(s);
-    if (legal.empty()) continue;
-    double best = -std::numeric_limits<double>::infinity();
-    for (const Action a : legal) best = std::max(best, q(s, a));
-    v(s) = best;
-  }
-  return v;
-}
-
 // One greedy episode with respect to q (ties: the first action), at most max_steps steps.
 struct Path {
   std::vector<State> states;
@@ -194,22 +183,6 @@ std::string path_summary(const Path& path, int max_steps) {
 }
 
 // Prints blocks side by side, as many on a line as fit in 100 columns.
-
-// The greedy arrows of q, with ties shown as several arrows, except where every action ties (a
-// state never visited keeps Q_0 everywhere): those cells stay blank.
-std::vector<std::uint16_t> learned_arrows(const FiniteMdp& mdp, const ActionValues& q) {
-  std::vector<std::uint16_t> arrows = rl::cli::greedy_arrows(mdp, q);
-  const auto& layout = *mdp.grid();
-  for (State s = 0; s < mdp.num_states(); ++s) {
-    const auto legal = mdp.legal_actions(s);
-    const int cell = layout.state_cell[static_cast<std::size_t>(s)];
-    if (legal.size() < 2 || cell < 0) continue;
-    bool all_tie = true;
-    for (const Action a : legal) all_tie = all_tie && q(s, a) == q(s, legal.front());
-    if (all_tie) arrows[static_cast<std::size_t>(cell)] = 0;
-  }
-  return arrows;
-}
 
 // The learned values (max_a Q) and greedy arrows of q, side by side.
 void print_q(rl::cli::Output& out, const FiniteMdp& mdp, const ActionValues& q,

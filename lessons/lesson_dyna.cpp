@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -38,6 +37,7 @@
 #include "mdp/gridworld_map.hpp"
 #include "mdp/gridworlds.hpp"
 #include "mdp/mdp_environment.hpp"
+#include "mdp/reachability.hpp"
 #include "tabular/changing_environment.hpp"
 #include "tabular/dyna_q.hpp"
 #include "tabular/dyna_q_plus.hpp"
@@ -52,9 +52,11 @@ using rl::Rng;
 using rl::State;
 using rl::cli::block_width;
 using rl::cli::fill_each_run;
+using rl::cli::learned_arrows;
 using rl::cli::mean_of_runs;
 using rl::cli::number;
 using rl::cli::print_blocks;
+using rl::cli::state_values;
 using rl::mdp::FiniteMdp;
 using rl::mdp::MdpEnvironment;
 using rl::tabular::DynaQ;
@@ -123,38 +125,6 @@ std::vector<State> start_states(const FiniteMdp& mdp) {
   return starts;
 }
 
-// Fewest steps from s to a terminal state along outcomes of positive probability (breadth-first
-// search backwards from the terminals); −1 where no terminal can be reached.
-std::vector<int> steps_to_terminal(const FiniteMdp& mdp) {
-  const int n = mdp.num_states();
-  std::vector<std::vector<State>> predecessors(static_cast<std::size_t>(n));
-  for (State s = 0; s < n; ++s) {
-    for (const Action a : mdp.legal_actions(s)) {
-      for (const rl::mdp::Outcome& o : mdp.outcomes(s, a)) {
-        if (o.prob > 0.0) predecessors[static_cast<std::size_t>(o.next)].push_back(s);
-      }
-    }
-  }
-  std::vector<int> dist(static_cast<std::size_t>(n), -1);
-  std::deque<State> frontier;
-  for (State s = 0; s < n; ++s) {
-    if (mdp.is_terminal(s)) {
-      dist[static_cast<std::size_t>(s)] = 0;
-      frontier.push_back(s);
-    }
-  }
-  while (!frontier.empty()) {
-    const State s = frontier.front();
-    frontier.pop_front();
-    for (const State p : predecessors[static_cast<std::size_t>(s)]) {
-      if (dist[static_cast<std::size_t>(p)] >= 0) continue;
-      dist[static_cast<std::size_t>(p)] = dist[static_cast<std::size_t>(s)] + 1;
-      frontier.push_back(p);
-    }
-  }
-  return dist;
-}
-
 // Steps of the greedy path (first maximum on ties) from `start` in a deterministic maze; −1 when
 // it loops.
 int greedy_path_length(const FiniteMdp& mdp, const rl::mdp::ActionValues& q, State start) {
@@ -168,39 +138,6 @@ int greedy_path_length(const FiniteMdp& mdp, const rl::mdp::ActionValues& q, Sta
     s = mdp.outcomes(s, best).front().next;
   }
   return -1;
-}
-
-// Greedy arrows as in Figure 8.3: no arrow where all of a state's action values are equal.
-std::vector<std::uint16_t> policy_arrows(const FiniteMdp& mdp, const rl::mdp::ActionValues& q) {
-  std::vector<std::vector<Action>> chosen(static_cast<std::size_t>(mdp.num_states()));
-  for (State s = 0; s < mdp.num_states(); ++s) {
-    const auto legal = mdp.legal_actions(s);
-    if (legal.empty()) continue;
-    double best = q(s, legal.front());
-    double worst = best;
-    for (const Action a : legal) {
-      best = std::max(best, q(s, a));
-      worst = std::min(worst, q(s, a));
-    }
-    if (best == worst) continue;
-    for (const Action a : legal) {
-      if (q(s, a) == best) chosen[static_cast<std::size_t>(s)].push_back(a);
-    }
-  }
-  return rl::cli::arrows_on_grid(mdp, chosen);
-}
-
-// max_a Q(s, a) per state (0 for terminal states).
-rl::mdp::Values state_values(const FiniteMdp& mdp, const rl::mdp::ActionValues& q) {
-  rl::mdp::Values v = rl::mdp::Values::Zero(mdp.num_states());
-  for (State s = 0; s < mdp.num_states(); ++s) {
-    const auto legal = mdp.legal_actions(s);
-    if (legal.empty()) continue;
-    double best = q(s, legal.front());
-    for (const Action a : legal) best = std::max(best, q(s, a));
-    v(s) = best;
-  }
-  return v;
 }
 
 // The map alone: labels, walls and terminals, no arrows.
@@ -392,13 +329,13 @@ void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, d
   auto policies = [&](int episode, int steps0, int stepsn) {
     print_blocks(
         out,
-        {out.policy_grid_block(shape, policy_arrows(p.mdp, plain.q()),
+        {out.policy_grid_block(shape, learned_arrows(p.mdp, plain.q(), 0.0),
                                fmt::format("n = 0 after episode {} ({} steps)", episode, steps0),
-                               rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, plain.q()))),
+                               rl::cli::policy_cells(p.mdp, learned_arrows(p.mdp, plain.q(), 0.0))),
          out.policy_grid_block(
-             shape, policy_arrows(p.mdp, planner.q()),
+             shape, learned_arrows(p.mdp, planner.q(), 0.0),
              fmt::format("n = {} after episode {} ({} steps)", n, episode, stepsn),
-             rl::cli::policy_cells(p.mdp, policy_arrows(p.mdp, planner.q())))},
+             rl::cli::policy_cells(p.mdp, learned_arrows(p.mdp, planner.q(), 0.0)))},
         {.gap = 4});
   };
   for (int e = 1; e <= s.episodes; ++e) {
@@ -424,7 +361,7 @@ void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, d
       out, fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n, s.episodes));
   const std::vector<double> values =
       rl::cli::values_on_grid(p.mdp, state_values(p.mdp, planner.q()));
-  const std::vector<std::uint16_t> arrows = policy_arrows(p.mdp, planner.q());
+  const std::vector<std::uint16_t> arrows = learned_arrows(p.mdp, planner.q(), 0.0);
   out.grid_csv(
       fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n, s.episodes),
       rl::cli::value_policy_cells(p.mdp, state_values(p.mdp, planner.q()), arrows));
@@ -653,7 +590,7 @@ void print_prioritized_sweeping(rl::cli::Output& out, const Settings& s, double 
     const FiniteMdp maze = scaled_dyna_maze(scales[k].first, scales[k].second);
     const double gamma = std::isnan(s.gamma) ? maze.gamma() : s.gamma;
     const State start = start_states(maze).front();
-    const int optimal = steps_to_terminal(maze)[static_cast<std::size_t>(start)];
+    const int optimal = rl::mdp::steps_to_terminal(maze)[static_cast<std::size_t>(start)];
     // Per run: the backups of Dyna-Q and of prioritized sweeping (NaN: not within the limit).
     const std::vector<std::vector<double>> counts =
         fill_each_run(runs, 2, s.threads, [&](int r, std::vector<double>& result) {
@@ -725,7 +662,7 @@ Problem make_problem(const Settings& s) {
   if (map.time_limit > 0) p.max_steps = map.time_limit;
   p.gamma = std::isnan(s.gamma) ? p.mdp.gamma() : s.gamma;
   // Episodes must be able to end: every start state needs a way to a terminal state.
-  const std::vector<int> dist = steps_to_terminal(p.mdp);
+  const std::vector<int> dist = rl::mdp::steps_to_terminal(p.mdp);
   for (const State start : start_states(p.mdp)) {
     if (dist[static_cast<std::size_t>(start)] < 0) {
       throw rl::InvalidOption(fmt::format(

@@ -815,17 +815,6 @@ std::string plain_values(const rl::text::GridShape& shape, const std::vector<dou
   return text;
 }
 
-Values max_q(const FiniteMdp& mdp, const rl::mdp::ActionValues& q) {
-  Values v = Values::Zero(mdp.num_states());
-  for (State x = 0; x < mdp.num_states(); ++x) {
-    const auto legal = mdp.legal_actions(x);
-    if (legal.empty()) continue;
-    v(x) = q(x, legal.front());
-    for (const Action a : legal) v(x) = std::max(v(x), q(x, a));
-  }
-  return v;
-}
-
 void print_map(rl::cli::Output& out, const MapProblem& p, const Settings& s) {
   const Say say{out};
   const FiniteMdp& mdp = p.mdp;
@@ -914,11 +903,11 @@ void print_map(rl::cli::Output& out, const MapProblem& p, const Settings& s) {
   };
   print_blocks(
       out,
-      {grid(max_q(mdp, on.q()), on.q(),
+      {grid(rl::cli::state_values(mdp, on.q()), on.q(),
             fmt::format("on-policy, ε = {}: max Q, greedy ({} optimal)", s.epsilon, on_agree),
             visited(on)),
-       grid(max_q(mdp, es.q()), es_q, fmt::format("MC ES: max Q, π ({} optimal)", es_agree),
-            visited(es)),
+       grid(rl::cli::state_values(mdp, es.q()), es_q,
+            fmt::format("MC ES: max Q, π ({} optimal)", es_agree), visited(es)),
        grid(exact.values, exact.q, "exact v*, π* (value iteration)", [](State) { return true; })},
       kBlocks);
   say.line("  No arrow: a state where no action was ever tried (its values are still 0).");

@@ -14,6 +14,7 @@
 
 #include <fmt/core.h>
 
+#include "core/rng.hpp"
 #include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
@@ -22,7 +23,7 @@
 #include "lessons/text/grid.hpp"
 #include "lessons/text/table.hpp"
 #include "mdp/gridworlds.hpp"
-#include "core/rng.hpp"
+#include "mdp/reachability.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/clock.hpp"
 #include "planning/connect_four.hpp"
@@ -317,25 +318,6 @@ void puct(rl::cli::Output& out) {
   out.line("  looked at, and N(s,a) in the denominator hands the visits on as Q takes over.");
 }
 
-// Steps to the nearest terminal state of a deterministic MDP (breadth first, backwards).
-std::vector<int> steps_to_go(const rl::mdp::FiniteMdp& mdp) {
-  std::vector<int> dist(static_cast<std::size_t>(mdp.num_states()), 1 << 20);
-  for (rl::State s : mdp.terminal_states()) dist[static_cast<std::size_t>(s)] = 0;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (rl::State s = 0; s < mdp.num_states(); ++s) {
-      for (Action a : mdp.legal_actions(s)) {
-        const int d = 1 + dist[static_cast<std::size_t>(mdp.outcomes(s, a)[0].next)];
-        if (d < dist[static_cast<std::size_t>(s)]) {
-          dist[static_cast<std::size_t>(s)] = d;
-          changed = true;
-        }
-      }
-    }
-  }
-  return dist;
-}
-
 struct GridPlan {
   std::string picture;
   int optimal = 0;
@@ -351,7 +333,7 @@ GridPlan plan_grid(rl::cli::Output& out, const rl::mdp::FiniteMdp& mdp, double g
   EnvironmentMcts<FiniteMdpSimulator> mcts(
       {.gamma = gamma, .uct_c = c, .iterations = iterations, .max_depth = 60});
   rl::Rng rng = rl::make_rng(out.seed(), stream);
-  const std::vector<int> dist = steps_to_go(mdp);
+  const std::vector<int> dist = rl::mdp::steps_to_terminal(mdp);
   GridPlan plan;
   std::vector<std::vector<Action>> chosen(static_cast<std::size_t>(mdp.num_states()));
   for (rl::State s = 0; s < mdp.num_states(); ++s) {

@@ -89,6 +89,32 @@ std::vector<std::uint16_t> greedy_arrows(const mdp::FiniteMdp& mdp, const mdp::A
   return arrows_on_grid(mdp, best);
 }
 
+std::vector<std::uint16_t> learned_arrows(const mdp::FiniteMdp& mdp, const mdp::ActionValues& q,
+                                          double tolerance) {
+  std::vector<std::uint16_t> arrows = greedy_arrows(mdp, q, tolerance);
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    const auto legal = mdp.legal_actions(s);
+    const int cell = mdp.grid()->state_cell[static_cast<std::size_t>(s)];
+    if (legal.size() < 2 || cell < 0) continue;
+    bool all_tie = true;
+    for (const Action a : legal) all_tie = all_tie && q(s, a) == q(s, legal.front());
+    if (all_tie) arrows[static_cast<std::size_t>(cell)] = 0;
+  }
+  return arrows;
+}
+
+mdp::Values state_values(const mdp::FiniteMdp& mdp, const mdp::ActionValues& q) {
+  mdp::Values v = mdp::Values::Zero(mdp.num_states());
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    const auto legal = mdp.legal_actions(s);
+    if (legal.empty()) continue;
+    double best = q(s, legal.front());
+    for (const Action a : legal) best = std::max(best, q(s, a));
+    v(s) = best;
+  }
+  return v;
+}
+
 std::vector<std::uint16_t> policy_arrows(const mdp::FiniteMdp& mdp,
                                          const mdp::TabularPolicy& policy) {
   std::vector<std::vector<Action>> chosen(static_cast<std::size_t>(mdp.num_states()));

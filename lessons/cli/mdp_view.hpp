@@ -36,6 +36,14 @@ std::vector<std::uint16_t> arrows_on_grid(const mdp::FiniteMdp& mdp,
 std::vector<std::uint16_t> greedy_arrows(const mdp::FiniteMdp& mdp, const mdp::ActionValues& q,
                                          double tolerance = 1e-9);
 
+// The same, except where every legal action of a state has exactly the same value (a state never
+// visited, still at Q_0): no arrow there, as in S&B Figure 8.3.
+std::vector<std::uint16_t> learned_arrows(const mdp::FiniteMdp& mdp, const mdp::ActionValues& q,
+                                          double tolerance = 1e-9);
+
+// V(s) = max_a Q(s, a) over the legal actions (0 for a state without any, a terminal).
+mdp::Values state_values(const mdp::FiniteMdp& mdp, const mdp::ActionValues& q);
+
 // Arrows of the actions with π(a|s) > 0.
 std::vector<std::uint16_t> policy_arrows(const mdp::FiniteMdp& mdp,
                                          const mdp::TabularPolicy& policy);
