@@ -1,11 +1,10 @@
 #include "bandits/ucb.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include <fmt/core.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 
 namespace rl::bandits {
 
@@ -22,21 +21,10 @@ Ucb::Ucb(int arms, UcbOptions options) : options_(options) {
   inv_sqrt_n_.assign(static_cast<std::size_t>(arms), 0.0);
 }
 
-double Ucb::bound(int arm) const {
-  if (n_[arm] == 0) return std::numeric_limits<double>::infinity();
-  const double t = t_ + 1;
-  return q_[arm] + options_.c * std::sqrt(std::log(t) / n_[arm]);  // eq. 2.10
-}
-
 int Ucb::select(Rng& rng) const {
-  // c · sqrt(ln t / N(a)) = [c · sqrt(ln t)] · [1 / sqrt(N(a))]   (eq. 2.10)
-  const double c_sqrt_log_t = options_.c * std::sqrt(std::log(t_ + 1.0));
+  const double c_sqrt_ln_t = options_.c * std::sqrt(std::log(steps() + 1.0));  // for every arm
   ArgmaxTies best;
-  for (int a = 0; a < arms(); ++a) {
-    const double value = n_[a] == 0 ? std::numeric_limits<double>::infinity()
-                                    : q_[a] + c_sqrt_log_t * inv_sqrt_n_[a];
-    best.offer(a, value, rng);
-  }
+  for (int a = 0; a < arms(); ++a) best.offer(a, bound(a, c_sqrt_ln_t), rng);  // eq. 2.10
   return best.arm();
 }
 

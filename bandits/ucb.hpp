@@ -7,11 +7,12 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "bandits/agent.hpp"
-#include "mdp/types.hpp"
+#include "core/types.hpp"
 
 namespace rl::bandits {
 
@@ -30,8 +31,10 @@ class Ucb {
   std::string name() const;  // "UCB1" or "UCB c=2"
 
   // Q_t(a) + c sqrt(ln t / N_t(a)) at the step about to be taken, t = steps() + 1; +inf when
-  // N_t(a) = 0.
-  double bound(int arm) const;
+  // N_t(a) = 0. select() takes the arg-max of these.
+  double bound(int arm) const {
+    return bound(arm, options_.c * std::sqrt(std::log(steps() + 1.0)));
+  }
 
   int arms() const { return static_cast<int>(q_.size()); }
   int steps() const { return t_; }
@@ -40,12 +43,20 @@ class Ucb {
   const UcbOptions& options() const { return options_; }
 
  private:
+  // Eq. 2.10 for one arm, with the factor c sqrt(ln t) passed in:
+  //   c sqrt(ln t / N(a)) = [c sqrt(ln t)] · [1 / sqrt N(a)]
+  // select() computes the first factor once per step and update() the second once per pull, so
+  // a step takes one logarithm and one square root, not one of each per arm.
+  double bound(int arm, double c_sqrt_ln_t) const {
+    const auto a = static_cast<std::size_t>(arm);
+    if (n_[a] == 0) return std::numeric_limits<double>::infinity();  // untried: maximizing
+    return q_[a] + c_sqrt_ln_t * inv_sqrt_n_[a];                     // eq. 2.10
+  }
+
   UcbOptions options_;
   std::vector<double> q_;
   std::vector<int> n_;
-  // 1 / sqrt(N(a)), kept with N(a), so that the bonus c·sqrt(ln t)·(1/sqrt N(a)) needs one log
-  // and one sqrt per step instead of one per arm.
-  std::vector<double> inv_sqrt_n_;
+  std::vector<double> inv_sqrt_n_;  // 1 / sqrt N(a), updated with N(a)
   int t_ = 0;
 };
 

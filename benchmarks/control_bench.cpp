@@ -8,15 +8,15 @@
 // learning across iterations after 1,000 warm-up episodes, so the figures are for the short
 // episodes of a trained agent (about 15–25 steps, ε = 0.1, α = 0.5 as in Fig 6.4).
 // items_per_second = environment steps per second.
-// BM_Parts/<part>: the pieces alone (ε-greedy choice, env step, Q-learning update, one random
-// draw), for seeing where the time goes.
+// BM_Part<part>: the pieces alone (ε-greedy choice, greedy choice, env step, Q-learning update,
+// one random draw), for seeing where the time goes.
 #include <random>
 
 #include <benchmark/benchmark.h>
 
+#include "core/rng.hpp"
 #include "mdp/gridworlds.hpp"
 #include "mdp/mdp_environment.hpp"
-#include "mdp/rng.hpp"
 #include "tabular/double_q_learning.hpp"
 #include "tabular/episode_loop.hpp"
 #include "tabular/expected_sarsa.hpp"
@@ -96,6 +96,26 @@ void BM_PartEpsilonGreedy(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+// The greedy choice alone on the rows of a trained agent: the plain arg-max greedy_action and
+// greedy_action_branch_free (the same choices), which ε-greedy act() uses.
+template <bool kBranchFree>
+void BM_PartGreedyAction(benchmark::State& state) {
+  mdp::MdpEnvironment env(mdp::cliff_walking());
+  QLearning agent(env, {.alpha = 0.5, .epsilon = 0.1});
+  Rng rng = make_rng(7);
+  for (int e = 0; e < 1000; ++e) run_episode(env, agent, rng);
+  const LegalActions& legal = agent.legal_actions();
+  State s = 0;
+  for (auto _ : state) {
+    if constexpr (kBranchFree) {
+      benchmark::DoNotOptimize(greedy_action_branch_free(agent.q(), s, legal, rng));
+    } else {
+      benchmark::DoNotOptimize(greedy_action(agent.q(), s, legal, rng));
+    }
+    s = s == 46 ? 0 : s + 1;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
 void BM_PartEnvironmentStep(benchmark::State& state) {
   mdp::MdpEnvironment env(mdp::cliff_walking());
   Rng rng = make_rng(7);
@@ -128,6 +148,8 @@ void BM_PartRandomDraw(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_PartEpsilonGreedy);
+BENCHMARK(BM_PartGreedyAction<false>)->Name("BM_PartGreedyAction/plain");
+BENCHMARK(BM_PartGreedyAction<true>)->Name("BM_PartGreedyAction/branch_free");
 BENCHMARK(BM_PartEnvironmentStep);
 BENCHMARK(BM_PartQLearningUpdate);
 BENCHMARK(BM_PartRandomDraw<Rng>);

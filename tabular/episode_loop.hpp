@@ -30,12 +30,15 @@
 //                                          flips and planning)
 //     on_step(StepInfo{...})
 //     stop when terminated or truncated;  S ← S′, A ← A′
+//   learner.end_episode()                        if the learner has it (ε schedule: next episode)
 //
 // so each learner sees exactly the ordering of its pseudo-code in the book. A truncated episode
 // (time limit) is not terminal: learners still bootstrap from S′, and an on-policy learner gets an
-// A′ from act(S′) that is never executed. Learners detect the end of an episode from the
-// transition's flags (and finish n-step or trace bookkeeping there); ε schedules advance per
-// completed episode. Code that drives a learner by hand must keep the same order.
+// A′ from act(S′) that is never executed. ε schedules advance per completed episode: in
+// end_episode() for the learners that have it (SARSA, Q-learning, Expected SARSA), in the update
+// of the episode's last transition for the others, which detect the end of an episode from the
+// transition's flags (and finish n-step or trace bookkeeping there). Code that drives a learner by
+// hand must keep the same order, including the end_episode() call after the last update.
 #pragma once
 
 #include <concepts>
@@ -147,6 +150,7 @@ EpisodeStats run_episode_with(Env& env, L& learner, Rng& rng, OnStep&& on_step,
     }
     on_step(StepInfo{episode, stats.steps - 1, t, u, done ? kNoAction : next_action});
     if (done) {
+      if constexpr (requires { learner.end_episode(); }) learner.end_episode();
       stats.terminated = t.terminated;
       stats.truncated = t.truncated;
       return stats;

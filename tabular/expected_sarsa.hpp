@@ -31,6 +31,9 @@ class ExpectedSarsa {
   }
   // One backup of Q(t.state, t.action) by eq. 6.9, with the current ε.
   Update update(const Transition& t);
+  // After the last transition of an episode (terminated or truncated): ε moves on to the
+  // schedule's value for the next episode.
+  void end_episode() { epsilon_ = options_.epsilon(++episodes_done_); }
 
   const ActionValues& q() const { return q_; }
   void set_q(State s, Action a, double value) { q_(s, a) = value; }
@@ -52,28 +55,12 @@ class ExpectedSarsa {
 // in registers and the unused fields of the Update are never written
 // (benchmarks/control_bench.cpp).
 inline Update ExpectedSarsa::update(const Transition& t) {
-  Update u;
-  u.state = t.state;
-  u.action = t.action;
-  u.old_value = q_(t.state, t.action);
-  u.reward = t.reward;
-  if (t.terminated) {
-    u.kind = Target::Terminal;  // no future after a terminal state: the target is R
-  } else {
-    u.kind = Target::Expected;
-    u.next = t.next;
-    u.discount = options_.gamma;
-    // Σ_a π(a|S′) Q(S′,a) for the ε-greedy π = ε · mean + (1 − ε) · max
-    u.bootstrap = epsilon_greedy_expectation(q_, t.next, legal_, epsilon_);
-  }
-  u.target = u.reward + u.discount * u.bootstrap;
-  u.td_error = u.target - u.old_value;
-  u.alpha = alpha_.next(t.state, t.action);
-  u.new_value = u.old_value + u.alpha * u.td_error;  // eq. 6.9
-  q_(t.state, t.action) = u.new_value;
-  u.count = 1;
-  if (t.terminated || t.truncated) epsilon_ = options_.epsilon(++episodes_done_);
-  return u;
+  // Σ_a π(a|S′) Q(S′,a): the expected value of the next action under the ε-greedy π, which is
+  // ε · mean_a Q(S′,a) + (1 − ε) · max_a Q(S′,a)   (eq. 6.9)
+  const Bootstrap next = {
+      Target::Expected,
+      t.terminated ? 0.0 : epsilon_greedy_expectation(q_, t.next, legal_, epsilon_)};
+  return td_backup(q_, alpha_, t, options_.gamma, next);
 }
 
 }  // namespace rl::tabular

@@ -30,6 +30,9 @@ class QLearning {
   }
   // One backup of Q(t.state, t.action) by eq. 6.8.
   Update update(const Transition& t);
+  // After the last transition of an episode (terminated or truncated): ε moves on to the
+  // schedule's value for the next episode.
+  void end_episode() { epsilon_ = options_.epsilon(++episodes_done_); }
 
   const ActionValues& q() const { return q_; }
   void set_q(State s, Action a, double value) { q_(s, a) = value; }
@@ -51,27 +54,9 @@ class QLearning {
 // in registers and the unused fields of the Update are never written
 // (benchmarks/control_bench.cpp).
 inline Update QLearning::update(const Transition& t) {
-  Update u;
-  u.state = t.state;
-  u.action = t.action;
-  u.old_value = q_(t.state, t.action);
-  u.reward = t.reward;
-  if (t.terminated) {
-    u.kind = Target::Terminal;  // no future after a terminal state: the target is R
-  } else {
-    u.kind = Target::Max;
-    u.next = t.next;
-    u.discount = options_.gamma;
-    u.bootstrap = max_value(q_, t.next, legal_);
-  }
-  u.target = u.reward + u.discount * u.bootstrap;  // R + γ max_a Q(S′,a)
-  u.td_error = u.target - u.old_value;
-  u.alpha = alpha_.next(t.state, t.action);
-  u.new_value = u.old_value + u.alpha * u.td_error;  // eq. 6.8
-  q_(t.state, t.action) = u.new_value;
-  u.count = 1;
-  if (t.terminated || t.truncated) epsilon_ = options_.epsilon(++episodes_done_);
-  return u;
+  // max_a Q(S′,a): the value of the greedy action in S′   (eq. 6.8)
+  const Bootstrap next = {Target::Max, t.terminated ? 0.0 : max_value(q_, t.next, legal_)};
+  return td_backup(q_, alpha_, t, options_.gamma, next);
 }
 
 }  // namespace rl::tabular

@@ -35,6 +35,9 @@ class Sarsa {
   // taken in t.next (ignored, and may be kNoAction, when t.terminated). Throws
   // std::invalid_argument when it is missing on a non-terminal transition.
   Update update(const Transition& t, Action next_action);
+  // After the last transition of an episode (terminated or truncated): ε moves on to the
+  // schedule's value for the next episode.
+  void end_episode() { epsilon_ = options_.epsilon(++episodes_done_); }
 
   const ActionValues& q() const { return q_; }
   void set_q(State s, Action a, double value) { q_(s, a) = value; }
@@ -56,31 +59,12 @@ class Sarsa {
 // in registers and the unused fields of the Update are never written
 // (benchmarks/control_bench.cpp).
 inline Update Sarsa::update(const Transition& t, Action next_action) {
-  Update u;
-  u.state = t.state;
-  u.action = t.action;
-  u.old_value = q_(t.state, t.action);
-  u.reward = t.reward;
-  if (t.terminated) {
-    u.kind = Target::Terminal;  // no future after a terminal state: the target is R
-  } else {
-    if (next_action < 0) {
-      throw std::invalid_argument("Sarsa::update: a non-terminal transition needs the next action");
-    }
-    u.kind = Target::Sarsa;
-    u.next = t.next;
-    u.next_action = next_action;
-    u.discount = options_.gamma;
-    u.bootstrap = q_(t.next, next_action);
+  if (!t.terminated && next_action < 0) {
+    throw std::invalid_argument("Sarsa::update: a non-terminal transition needs the next action");
   }
-  u.target = u.reward + u.discount * u.bootstrap;  // R + γ Q(S′,A′)
-  u.td_error = u.target - u.old_value;
-  u.alpha = alpha_.next(t.state, t.action);
-  u.new_value = u.old_value + u.alpha * u.td_error;  // eq. 6.7
-  q_(t.state, t.action) = u.new_value;
-  u.count = 1;
-  if (t.terminated || t.truncated) epsilon_ = options_.epsilon(++episodes_done_);
-  return u;
+  // Q(S′,A′): the value of the action that will be taken in S′   (eq. 6.7)
+  const Bootstrap next = {Target::Sarsa, t.terminated ? 0.0 : q_(t.next, next_action), next_action};
+  return td_backup(q_, alpha_, t, options_.gamma, next);
 }
 
 }  // namespace rl::tabular

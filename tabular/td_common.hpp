@@ -1,5 +1,5 @@
 // What every tabular learner shares: the Update record, legal-action sets, ε-greedy choice with
-// random tie-breaking, step-size and ε schedules, and option checks.
+// random tie-breaking, step-size and ε schedules, the one-step TD backup, and option checks.
 //
 // A learner in rl::tabular has this shape (see tabular/episode_loop.hpp for who calls what, when):
 //
@@ -13,6 +13,7 @@
 //     QLearning(const mdp::Environment& env, QLearningOptions options = {});  // + legal actions
 //     Action act(State s, Rng& rng) const;  // ε-greedy with respect to q(), ties at random
 //     Update update(const Transition& t);   // one backup; returns what it did
+//     void end_episode();                   // after the last update of an episode: next ε
 //     const ActionValues& q() const;
 //   };
 //
@@ -30,11 +31,11 @@
 #include <string_view>
 #include <vector>
 
+#include "core/errors.hpp"
+#include "core/rng.hpp"
+#include "core/types.hpp"
 #include "mdp/environment.hpp"
-#include "mdp/errors.hpp"
 #include "mdp/policy.hpp"
-#include "mdp/rng.hpp"
-#include "mdp/types.hpp"
 
 namespace rl::tabular {
 
@@ -122,28 +123,22 @@ double max_value(std::span<const Action> legal, const ValueOf& value) {
   return best;
 }
 
-// A greedy action, ties broken uniformly at random. Two passes over `legal` and no allocation:
-// the first finds the best value, the second counts the actions that share it (and keeps one of
-// them) with conditional moves instead of data-dependent branches, which the CPU would often
-// mispredict. Only on a tie is a random number drawn and a third pass picks the k-th tied
-// action. kNoAction when `legal` is empty. (Values are assumed not to be NaN.)
+// A greedy action, argmax_a value(a), with ties broken uniformly at random: count the actions
+// that share the largest value, draw which of them to take (only when there are several), and
+// return that one. kNoAction when `legal` is empty. (Values are assumed not to be NaN.)
 template <class ValueOf>
 Action greedy_action(std::span<const Action> legal, const ValueOf& value, Rng& rng) {
-  double best = -std::numeric_limits<double>::infinity();
-  for (const Action a : legal) best = std::max(best, value(a));
-  Action chosen = kNoAction;
+  const double best = max_value(legal, value);
   int ties = 0;
   for (const Action a : legal) {
-    const bool tied = value(a) == best;
-    chosen = tied ? a : chosen;
-    ties += static_cast<int>(tied);
+    if (value(a) == best) ++ties;
   }
-  if (ties <= 1) return chosen;  // the only greedy action
-  int k = uniform_int(rng, ties);
+  if (ties == 0) return kNoAction;                 // no legal action
+  int k = ties == 1 ? 0 : uniform_int(rng, ties);  // the k-th of the tied actions
   for (const Action a : legal) {
     if (value(a) == best && k-- == 0) return a;
   }
-  return chosen;  // not reached
+  return kNoAction;  // not reached
 }
 
 // ε-greedy: with probability ε a uniformly random legal action, otherwise a greedy one.
@@ -181,11 +176,9 @@ double epsilon_greedy_expectation(std::span<const Action> legal, double epsilon,
 }
 
 // The same choices on one row of an S × A table, restricted to the legal actions of s. These are
-// what the learners call. A state with all of four actions (every up/down/left/right gridworld)
-// takes a straight-line path with a fixed number of comparisons: the episode loop waits on this
-// choice at every step, and loops of unknown length cost about a fifth of the time of a step
-// there (benchmarks/control_bench.cpp). Both paths give the same action and draw the same random
-// numbers.
+// what the learners call. max_value and epsilon_greedy_expectation take a straight-line path for
+// a state with all of four actions (every up/down/left/right gridworld), which gives the same
+// values as the loops over the legal actions.
 
 inline double max_value(const ActionValues& q, State s, const LegalActions& legal) {
   const std::span<const Action> actions = legal(s);
@@ -196,17 +189,43 @@ inline double max_value(const ActionValues& q, State s, const LegalActions& lega
 }
 
 inline Action greedy_action(const ActionValues& q, State s, const LegalActions& legal, Rng& rng) {
+  return greedy_action(
+      legal(s), [&](Action a) { return q(s, a); }, rng);
+}
+
+// greedy_action(q, s, legal, rng) without data-dependent branches when the maximum is unique: the
+// same action, and the same random numbers drawn, as greedy_action (td_common_test holds them
+// equal on random rows with many ties). With all of four actions the comparisons are a straight
+// line and the unique greedy action is read off as 0·t0 + 1·t1 + 2·t2 + 3·t3 from the 0/1
+// indicators t_a = [Q(s,a) = max]; otherwise one pass counts the tied actions and keeps one with
+// conditional moves. A branch on which action is greedy is mispredicted often, and the episode
+// loop waits on this choice at every step. Ties go to greedy_action.
+inline Action greedy_action_branch_free(const ActionValues& q, State s, const LegalActions& legal,
+                                        Rng& rng) {
   const std::span<const Action> actions = legal(s);
-  if (actions.size() == 4 && legal.num_actions() == 4) {
+  if (actions.size() == 4 && legal.num_actions() == 4) {  // actions 0, 1, 2, 3
     const double v0 = q(s, 0), v1 = q(s, 1), v2 = q(s, 2), v3 = q(s, 3);
     const double best = std::max(std::max(v0, v1), std::max(v2, v3));
     const int t0 = v0 == best, t1 = v1 == best, t2 = v2 == best, t3 = v3 == best;
-    if (t0 + t1 + t2 + t3 == 1) return t1 + 2 * t2 + 3 * t3;  // the only greedy action
+    if (t0 + t1 + t2 + t3 == 1) return t1 + 2 * t2 + 3 * t3;
+  } else {
+    const double best = max_value(q, s, legal);
+    Action chosen = kNoAction;
+    int ties = 0;
+    for (const Action a : actions) {
+      const bool tied = q(s, a) == best;
+      chosen = tied ? a : chosen;
+      ties += static_cast<int>(tied);
+    }
+    if (ties <= 1) return chosen;
   }
-  return greedy_action(
-      actions, [&](Action a) { return q(s, a); }, rng);
+  return greedy_action(q, s, legal, rng);
 }
 
+// ε-greedy with respect to Q(s,·): with probability ε a uniformly random legal action, otherwise
+// a greedy one (ties at random). The greedy choice is greedy_action_branch_free, which returns the
+// same action as greedy_action and draws the same random numbers (td_common_test holds them
+// equal), in about two thirds of the time on a gridworld (benchmarks/control_bench.cpp).
 inline Action epsilon_greedy_action(const ActionValues& q, State s, const LegalActions& legal,
                                     double epsilon, Rng& rng) {
   if (epsilon > 0.0 && uniform01(rng) < epsilon) {
@@ -215,7 +234,7 @@ inline Action epsilon_greedy_action(const ActionValues& q, State s, const LegalA
       return actions[static_cast<std::size_t>(uniform_int(rng, static_cast<int>(actions.size())))];
     }
   }
-  return greedy_action(q, s, legal, rng);
+  return greedy_action_branch_free(q, s, legal, rng);
 }
 
 inline double epsilon_greedy_expectation(const ActionValues& q, State s, const LegalActions& legal,
@@ -320,6 +339,48 @@ class EpsilonSchedule {
   double param_;  // linear: episodes; exponential: rate; polynomial: τ
   double power_;  // polynomial: p
 };
+
+// ---------------------------------------------------------------------------------------------
+// The one-step TD backup of SARSA, Q-learning and Expected SARSA
+
+// What a one-step TD control method bootstraps on: its estimate of the value of S′.
+struct Bootstrap {
+  Target kind;                // Target::Sarsa (eq. 6.7), Target::Max (6.8), Target::Expected (6.9)
+  double value;               // the estimate; not read when S′ is terminal
+  Action action = kNoAction;  // the action it is the value of (A′ for SARSA), if one
+};
+
+// One backup of Q(S,A) for the transition t = (S, A, R, S′):
+//
+//   Q(S,A) ← Q(S,A) + α [ R + γ·next − Q(S,A) ]          (eqs. 6.7, 6.8, 6.9)
+//
+// where `next` is the method's estimate of the value of S′; after a terminal S′ there is nothing
+// to bootstrap from, and the target is R. α comes from `alpha` (a constant or 1/N(S,A)).
+// Returns what was done.
+inline Update td_backup(ActionValues& q, StepSizes& alpha, const Transition& t, double gamma,
+                        const Bootstrap& next) {
+  Update u;
+  u.state = t.state;
+  u.action = t.action;
+  u.old_value = q(t.state, t.action);
+  u.reward = t.reward;
+  if (t.terminated) {
+    u.kind = Target::Terminal;  // no future after a terminal state: the target is R
+  } else {
+    u.kind = next.kind;
+    u.next = t.next;
+    u.next_action = next.action;
+    u.discount = gamma;
+    u.bootstrap = next.value;
+  }
+  u.target = u.reward + u.discount * u.bootstrap;  // R + γ·next
+  u.td_error = u.target - u.old_value;             // δ
+  u.alpha = alpha.next(t.state, t.action);
+  u.new_value = u.old_value + u.alpha * u.td_error;
+  q(t.state, t.action) = u.new_value;
+  u.count = 1;
+  return u;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Option checks: each throws rl::InvalidOption naming the option, the value and the allowed range.

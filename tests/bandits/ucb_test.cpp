@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace rl::bandits {
 namespace {
@@ -82,6 +82,41 @@ TEST(Ucb, SelectsTheArgmaxOfTheSqrtBonusNotOfA1OverNBonus) {
   EXPECT_NEAR(agent.bound(2), 2.5393340, 1e-7);
   Rng rng = make_rng(4);
   for (int k = 0; k < 5; ++k) EXPECT_EQ(agent.select(rng), 0);  // no ties: never random
+}
+
+TEST(Ucb, SelectIsTheArgmaxOfBound) {
+  // Random states of a 6-armed agent: rewards 0 or 1 (so that equal estimates and equal bounds
+  // occur) after 1 to 40 pulls, c from 0.5 to 3. select() must return an arm of the largest
+  // bound(), and among the states there must be many where a bonus c·sqrt(ln t)/N (1/N in
+  // place of 1/sqrt N) has a different arg-max, so that select() cannot pass with such a bonus.
+  Rng rng = make_rng(5);
+  int differs = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Ucb agent(6, {.c = 0.5 + 2.5 * uniform01(rng)});
+    const int pulls = 1 + uniform_int(rng, 40);
+    for (int k = 0; k < pulls; ++k) {
+      agent.update(uniform_int(rng, 6), uniform_int(rng, 2) == 0 ? 0.0 : 1.0);
+    }
+    double best = -std::numeric_limits<double>::infinity();
+    double best_one_over_n = -std::numeric_limits<double>::infinity();
+    int arm_one_over_n = -1;
+    for (int a = 0; a < 6; ++a) {
+      best = std::max(best, agent.bound(a));
+      const int n = agent.counts()[static_cast<std::size_t>(a)];
+      const double one_over_n =
+          n == 0 ? std::numeric_limits<double>::infinity()
+                 : agent.estimates()[static_cast<std::size_t>(a)] +
+                       agent.options().c * std::sqrt(std::log(agent.steps() + 1.0)) / n;
+      if (one_over_n > best_one_over_n) {
+        best_one_over_n = one_over_n;
+        arm_one_over_n = a;
+      }
+    }
+    const int chosen = agent.select(rng);
+    ASSERT_EQ(agent.bound(chosen), best) << "trial " << trial;
+    if (agent.bound(arm_one_over_n) < best) ++differs;
+  }
+  EXPECT_GT(differs, 50);  // 72 of the 2000 states with this seed
 }
 
 TEST(Ucb, Ucb1IsSqrtTwo) {

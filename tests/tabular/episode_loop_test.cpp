@@ -10,7 +10,9 @@
 
 #include "mdp/gridworlds.hpp"
 #include "mdp/mdp_environment.hpp"
+#include "tabular/expected_sarsa.hpp"
 #include "tabular/q_learning.hpp"
+#include "tabular/sarsa.hpp"
 
 namespace rl::tabular {
 namespace {
@@ -35,6 +37,7 @@ struct RecordingOffPolicy {
     return Update{.state = t.state, .count = 1};
   }
   void begin_episode() { log->push_back("begin"); }
+  void end_episode() { log->push_back("end"); }
 };
 
 struct RecordingOnPolicy {
@@ -68,7 +71,7 @@ TEST(EpisodeLoop, OffPolicyLearnersChooseTheNextActionAfterTheUpdate) {
   Rng rng = make_rng(1);
   const EpisodeStats stats = run_episode(env, learner, rng);
   const std::vector<std::string> expected = {"begin",    "act 0", "update 0", "act 1",
-                                             "update 1", "act 2", "update 2"};
+                                             "update 1", "act 2", "update 2", "end"};
   EXPECT_EQ(log, expected);
   EXPECT_EQ(stats.steps, 3);
   EXPECT_DOUBLE_EQ(stats.total_reward, 6.0);
@@ -116,6 +119,47 @@ TEST(EpisodeLoop, MaxStepsTruncatesAndTheLearnerSeesIt) {
   EXPECT_EQ(truncated, (std::vector<bool>{false, true}));
   // A truncated transition is not terminal: the on-policy learner still gets an A′ for S′ = 2.
   EXPECT_EQ(log.back(), "update 1 next 0");
+}
+
+TEST(EpisodeLoop, EndEpisodeComesAfterTheLastUpdateAndItsObserver) {
+  // Once, after the last update and its step observer; here the episode is truncated by
+  // max_steps, which ends it as a terminal state would.
+  mdp::MdpEnvironment env(corridor());
+  std::vector<std::string> log;
+  RecordingOffPolicy learner{&log};
+  Rng rng = make_rng(1);
+  run_episode(
+      env, learner, rng,
+      {.on_step = [&](const StepInfo& i) { log.push_back("step " + std::to_string(i.step)); },
+       .on_episode = {}},
+      {.max_steps = 2});
+  const std::vector<std::string> expected = {"begin",  "act 0",    "update 0", "act 1",
+                                             "step 0", "update 1", "step 1",   "end"};
+  EXPECT_EQ(log, expected);
+}
+
+TEST(EpisodeLoop, EpsilonSchedulesAdvanceOncePerEpisode) {
+  // ε_k = 1 − k/4 (linear over 4 episodes): after 3 episodes Q-learning, SARSA and Expected
+  // SARSA act with ε_3 = 0.25, and by hand a learner moves on only at end_episode().
+  mdp::MdpEnvironment env(corridor());
+  const EpsilonSchedule schedule = EpsilonSchedule::linear(1.0, 0.0, 4);
+  QLearning q(env, {.epsilon = schedule});
+  Sarsa sarsa(env, {.epsilon = schedule});
+  ExpectedSarsa expected(env, {.epsilon = schedule});
+  Rng rng = make_rng(1);
+  run_episodes(env, q, rng, 3);
+  run_episodes(env, sarsa, rng, 3);
+  run_episodes(env, expected, rng, 3);
+  for (const double epsilon : {q.epsilon(), sarsa.epsilon(), expected.epsilon()}) {
+    EXPECT_DOUBLE_EQ(epsilon, 0.25);
+  }
+  EXPECT_EQ(q.episodes_done(), 3);
+  QLearning by_hand(env, {.epsilon = schedule});
+  by_hand.update({2, 0, 3.0, 3, true, false});
+  EXPECT_DOUBLE_EQ(by_hand.epsilon(), 1.0);  // the update alone does not end the episode
+  by_hand.end_episode();
+  EXPECT_DOUBLE_EQ(by_hand.epsilon(), 0.75);
+  EXPECT_EQ(by_hand.episodes_done(), 1);
 }
 
 TEST(EpisodeLoop, ObserversSeeEveryStepAndEpisode) {

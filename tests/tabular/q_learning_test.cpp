@@ -34,6 +34,8 @@ TEST(QLearning, UpdateByHand) {
   EXPECT_DOUBLE_EQ(end.target, -1.0);
   EXPECT_DOUBLE_EQ(end.td_error, -3.0);
   EXPECT_DOUBLE_EQ(agent.q()(1, 0), 0.5);
+  EXPECT_EQ(agent.episodes_done(), 0);  // until the caller ends the episode
+  agent.end_episode();
   EXPECT_EQ(agent.episodes_done(), 1);
 }
 

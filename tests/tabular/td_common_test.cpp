@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include "mdp/finite_mdp.hpp"
 #include "mdp/maximization_bias.hpp"
+#include "mdp/mdp_environment.hpp"
 
 namespace rl::tabular {
 namespace {
@@ -81,9 +83,9 @@ TEST(MaxValueAndIsGreedy, OverLegalActionsOnly) {
 }
 
 TEST(TableChoices, TheFourActionPathAgreesWithTheGenericOne) {
-  // Rows of small integers, so that ties are frequent: the straight-line path for four actions
-  // must choose the same action, draw the same random numbers and compute the same values as
-  // the generic loops over the legal actions.
+  // Rows of small integers, so that ties are frequent: the straight-line paths for four actions
+  // must compute the same values as the generic loops over the legal actions, and the table
+  // choices must choose the same action and draw the same random numbers.
   Rng values_rng = make_rng(21);
   for (const int num_actions : {4, 3}) {
     ActionValues q(50, num_actions);
@@ -103,6 +105,108 @@ TEST(TableChoices, TheFourActionPathAgreesWithTheGenericOne) {
                 epsilon_greedy_expectation(legal(s), 0.3, value));
     }
   }
+}
+
+// Every state of `num_states` gets a random non-empty subset of the actions (all of them in
+// about a third of the states), and the last state none (a terminal).
+mdp::FiniteMdp random_legal_actions_mdp(int num_states, int num_actions, Rng& rng) {
+  mdp::MdpBuilder b(num_states, num_actions);
+  const State terminal = num_states - 1;
+  for (State s = 0; s < terminal; ++s) {
+    const bool all = uniform_int(rng, 3) == 0;
+    bool any = false;
+    for (Action a = 0; a < num_actions; ++a) {
+      if (all || uniform_int(rng, 2) == 0 || (a == num_actions - 1 && !any)) {
+        b.add_transition(s, a, 1.0, terminal, 0.0);
+        any = true;
+      }
+    }
+  }
+  b.set_terminal(terminal).set_start(0);
+  return b.build();
+}
+
+TEST(GreedyActionBranchFree, ChoosesAndDrawsExactlyAsTheGreedyAction) {
+  // Random rows with values from {0, 1, 2} (ties in most rows) and from a continuous range (no
+  // ties), on 2 to 6 actions with random legal subsets, and the same Rng state for both: the
+  // same action and the same random numbers drawn, every time.
+  Rng model_rng = make_rng(31);
+  Rng values_rng = make_rng(32);
+  int ties = 0;
+  int unique = 0;
+  for (int round = 0; round < 40; ++round) {
+    const int num_actions = 2 + round % 5;
+    const mdp::FiniteMdp mdp = random_legal_actions_mdp(30, num_actions, model_rng);
+    const mdp::MdpEnvironment env(mdp);
+    const LegalActions legal(env);
+    ActionValues q(30, num_actions);
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+      q.data()[i] = round % 2 == 0 ? uniform_int(values_rng, 3) : uniform01(values_rng);
+    }
+    for (State s = 0; s < 30; ++s) {
+      for (int draw = 0; draw < 5; ++draw) {
+        Rng a = make_rng(1000 * round + 10 * s + draw);
+        Rng b = a;
+        const Action plain = greedy_action(q, s, legal, a);
+        ASSERT_EQ(greedy_action_branch_free(q, s, legal, b), plain)
+            << "round " << round << ", state " << s;
+        ASSERT_TRUE(a == b) << "round " << round << ", state " << s;
+        if (legal(s).empty()) {
+          EXPECT_EQ(plain, kNoAction);
+        } else {
+          EXPECT_EQ(q(s, plain), max_value(q, s, legal));
+          const Rng untouched = make_rng(1000 * round + 10 * s + draw);
+          (a == untouched ? unique : ties) += 1;  // a random number is drawn only on a tie
+        }
+      }
+    }
+  }
+  EXPECT_GT(ties, 500);  // both paths of the choice were exercised many times
+  EXPECT_GT(unique, 500);
+}
+
+TEST(TdBackup, UpdatesTheEntryTowardRPlusGammaTimesTheBootstrap) {
+  // Q(0,1) = 2, α = 0.5, γ = 0.9, R = 1, bootstrap 4 on A′ = 0: target = 1 + 0.9·4 = 4.6,
+  // δ = 4.6 − 2 = 2.6, Q(0,1) = 2 + 0.5·2.6 = 3.3.
+  ActionValues q = ActionValues::Zero(3, 2);
+  q(0, 1) = 2.0;
+  StepSizes alpha(0.5, 3, 2);
+  const Update u = td_backup(q, alpha, {0, 1, 1.0, 1, false, false}, 0.9, {Target::Sarsa, 4.0, 0});
+  EXPECT_EQ(u.state, 0);
+  EXPECT_EQ(u.action, 1);
+  EXPECT_EQ(u.kind, Target::Sarsa);
+  EXPECT_EQ(u.next, 1);
+  EXPECT_EQ(u.next_action, 0);
+  EXPECT_DOUBLE_EQ(u.reward, 1.0);
+  EXPECT_DOUBLE_EQ(u.discount, 0.9);
+  EXPECT_DOUBLE_EQ(u.bootstrap, 4.0);
+  EXPECT_DOUBLE_EQ(u.old_value, 2.0);
+  EXPECT_DOUBLE_EQ(u.target, 4.6);
+  EXPECT_DOUBLE_EQ(u.td_error, 2.6);
+  EXPECT_DOUBLE_EQ(u.alpha, 0.5);
+  EXPECT_DOUBLE_EQ(u.new_value, 3.3);
+  EXPECT_DOUBLE_EQ(q(0, 1), 3.3);
+  EXPECT_EQ(u.count, 1);
+  // A terminal S′: the bootstrap is not used, target = R = −1, Q(1,0) = 0 + 1·(−1) with α = 1/N.
+  StepSizes harmonic(StepSize::inverse_count(), 3, 2);
+  const Update end =
+      td_backup(q, harmonic, {1, 0, -1.0, 2, true, false}, 0.9, {Target::Max, 100.0});
+  EXPECT_EQ(end.kind, Target::Terminal);
+  EXPECT_EQ(end.next, -1);
+  EXPECT_EQ(end.next_action, kNoAction);
+  EXPECT_DOUBLE_EQ(end.discount, 0.0);
+  EXPECT_DOUBLE_EQ(end.bootstrap, 0.0);
+  EXPECT_DOUBLE_EQ(end.target, -1.0);
+  EXPECT_DOUBLE_EQ(end.alpha, 1.0);
+  EXPECT_DOUBLE_EQ(q(1, 0), -1.0);
+  // A truncated transition still bootstraps: target = 0 + 0.9·2 = 1.8, second update of (1,0)
+  // with α = 1/2: Q(1,0) = −1 + 0.5·(1.8 + 1) = 0.4.
+  const Update cut =
+      td_backup(q, harmonic, {1, 0, 0.0, 0, false, true}, 0.9, {Target::Expected, 2.0});
+  EXPECT_EQ(cut.kind, Target::Expected);
+  EXPECT_DOUBLE_EQ(cut.target, 1.8);
+  EXPECT_DOUBLE_EQ(cut.alpha, 0.5);
+  EXPECT_DOUBLE_EQ(q(1, 0), 0.4);
 }
 
 TEST(StepSizes, ConstantAndInverseCount) {
