@@ -9,6 +9,8 @@
 // Averaged experiments run on --threads threads. Run r of a curve draws from its own stream
 // derive_seed(derive_seed(seed, curve), r), and the per-run results are summed in run order, so
 // the numbers do not depend on the thread count.
+#include "lessons/lesson_control.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -127,12 +129,7 @@ rl::tabular::TraceLabels trace_labels(const FiniteMdp& mdp, const rl::cli::Outpu
 }
 
 // One greedy episode with respect to q (ties: the first action), at most max_steps steps.
-struct Path {
-  std::vector<State> states;
-  std::vector<Action> actions;
-  double total_reward = 0.0;
-  bool reached_terminal = false;
-};
+using Path = rl::lessons::GreedyPath;
 
 Path greedy_path(const FiniteMdp& mdp, const ActionValues& q, std::uint64_t seed, int max_steps) {
   rl::mdp::MdpEnvironment env(mdp);
@@ -292,11 +289,7 @@ void print_windy(rl::cli::Output& out, const Settings& s) {
 // ---------------------------------------------------------------------------------------------
 // Figure 6.4: SARSA, Q-learning and Expected SARSA on cliff walking
 
-struct CliffRun {
-  std::vector<double> rewards;  // sum of rewards of each episode
-  Path greedy;                  // the greedy path of the final Q
-  ActionValues q;               // the final Q
-};
+using rl::lessons::CliffRun;
 
 constexpr int kMaxCliffPath = 200;
 
@@ -346,6 +339,12 @@ std::vector<rl::tabular::LearnerEntry> compared_learners(const std::string& list
   return learners;
 }
 
+std::vector<std::string> names_of(const std::vector<rl::tabular::LearnerEntry>& learners) {
+  std::vector<std::string> names;
+  for (const rl::tabular::LearnerEntry& l : learners) names.push_back(l.name);
+  return names;
+}
+
 void print_cliff(rl::cli::Output& out, const Settings& s) {
   const FiniteMdp mdp = rl::mdp::cliff_walking();
   const double alpha = or_default(s.alpha, 0.5);
@@ -390,19 +389,13 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
   }
   out.formula(formulas);
 
-  struct Method {
-    std::string name;
-    std::function<CliffRun(int)> run;
-  };
-  // Learner i of the list draws from stream i, so the default three keep their numbers.
-  const std::uint64_t base = rl::derive_seed(out.seed(), kCliff);
-  std::vector<Method> methods;
-  for (std::size_t i = 0; i < learners.size(); ++i) {
-    methods.push_back({learners[i].title, [&, i](int r) {
-                         return cliff_run(mdp, learners[i], settings, episodes,
-                                          rl::derive_seed(base, i), r);
-                       }});
-  }
+  const std::vector<rl::lessons::CliffMethod> methods =
+      rl::lessons::cliff_figure({.learners = names_of(learners),
+                                 .learning = settings,
+                                 .runs = runs,
+                                 .episodes = episodes,
+                                 .seed = out.seed(),
+                                 .threads = s.threads});
 
   std::vector<rl::text::Series> series;
   std::vector<rl::text::Series> unsmoothed;  // for the CSV
@@ -426,38 +419,24 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
   // Each run's final greedy path. With a constant α the estimates keep moving, so in a few runs
   // the greedy policy is caught in a loop; the pictures show the most common path among the
   // runs that reach G.
-  std::vector<Path> paths;
-  for (const Method& m : methods) {
-    const std::vector<CliffRun> results = for_each_run<CliffRun>(runs, s.threads, m.run);
-    std::vector<std::vector<double>> rewards;
-    for (const CliffRun& r : results) rewards.push_back(r.rewards);
-    const std::vector<double> mean = mean_of(rewards);
+  for (const rl::lessons::CliffMethod& m : methods) {
+    const std::vector<double>& mean = m.mean_rewards;
     series.push_back({.name = m.name, .y = smooth(mean, 10), .x = {}});
     unsmoothed.push_back({.name = m.name, .y = mean, .x = {}});
     const std::size_t n = mean.size();
-    for (std::size_t r = 0; r < results.size(); ++r) {
-      const std::vector<double>& y = results[r].rewards;
-      const Path& g = results[r].greedy;
+    for (std::size_t r = 0; r < m.runs.size(); ++r) {
+      const std::vector<double>& y = m.runs[r].rewards;
+      const Path& g = m.runs[r].greedy;
       per_run.add_row({m.name, static_cast<double>(r + 1), mean_of_range(y, 0, y.size()),
                        mean_of_range(y, y.size() - std::min<std::size_t>(100, y.size()), y.size()),
                        std::string(g.reached_terminal ? "yes" : "no"),
                        static_cast<double>(g.states.size()), g.total_reward});
     }
-    int reached = 0;
-    std::map<std::vector<State>, int> count_of_path;
-    const Path* common = nullptr;
-    for (const CliffRun& r : results) {
-      if (!r.greedy.reached_terminal) continue;
-      ++reached;
-      const int count = ++count_of_path[r.greedy.states];
-      if (common == nullptr || count > count_of_path[common->states]) common = &r.greedy;
-    }
-    paths.push_back(common != nullptr ? *common : results.front().greedy);
     table.add_row(
         m.name,
         {mean_of_range(mean, 0, n), mean_of_range(mean, n - std::min<std::size_t>(100, n), n),
-         fmt::format("in {} of {} runs", reached, runs),
-         common != nullptr ? fmt::format("{} (most common)", common->states.size())
+         fmt::format("in {} of {} runs", m.reached, runs),
+         m.has_common_path ? fmt::format("{} (most common)", m.common_path.states.size())
                            : std::string("-")});
   }
   out.chart(series,
@@ -473,9 +452,8 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
   out.table(table);
   out.csv(per_run.title, rl::text::to_csv(per_run));
   std::vector<std::string> pictures;
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    pictures.push_back(
-        render_path(mdp, paths[i], methods[i].name + "'s most common greedy path", out));
+  for (const rl::lessons::CliffMethod& m : methods) {
+    pictures.push_back(render_path(mdp, m.common_path, m.name + "'s most common greedy path", out));
   }
   print_pictures(out, pictures);
   out.notice(
@@ -803,3 +781,39 @@ const rl::cli::Registrar registrar{
      .preview = preview_control}};
 
 }  // namespace
+
+namespace rl::lessons {
+
+std::vector<CliffMethod> cliff_figure(const CliffSettings& settings) {
+  const FiniteMdp mdp = rl::mdp::cliff_walking();
+  // Learner i of the list draws from stream i, so the default three keep their numbers.
+  const std::uint64_t base = rl::derive_seed(settings.seed, kCliff);
+  std::vector<CliffMethod> methods;
+  for (std::size_t i = 0; i < settings.learners.size(); ++i) {
+    const rl::tabular::LearnerEntry learner =
+        rl::tabular::find_learner(settings.learners[i], "--compare");
+    CliffMethod m;
+    m.name = learner.title;
+    m.runs = for_each_run<CliffRun>(settings.runs, settings.threads, [&](int r) {
+      return cliff_run(mdp, learner, settings.learning, settings.episodes, rl::derive_seed(base, i),
+                       r);
+    });
+    std::vector<std::vector<double>> rewards;
+    for (const CliffRun& r : m.runs) rewards.push_back(r.rewards);
+    m.mean_rewards = mean_of(rewards);
+    std::map<std::vector<State>, int> count_of_path;
+    const GreedyPath* common = nullptr;
+    for (const CliffRun& r : m.runs) {
+      if (!r.greedy.reached_terminal) continue;
+      ++m.reached;
+      const int count = ++count_of_path[r.greedy.states];
+      if (common == nullptr || count > count_of_path[common->states]) common = &r.greedy;
+    }
+    m.has_common_path = common != nullptr;
+    m.common_path = common != nullptr ? *common : m.runs.front().greedy;
+    methods.push_back(std::move(m));
+  }
+  return methods;
+}
+
+}  // namespace rl::lessons
