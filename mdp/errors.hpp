@@ -1,3 +1,0 @@
-// Moved to core/errors.hpp, the base every module links (rl::core).
-#pragma once
-#include "core/errors.hpp"

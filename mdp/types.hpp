@@ -1,3 +1,0 @@
-// Moved to core/types.hpp, the base every module links (rl::core).
-#pragma once
-#include "core/types.hpp"
