@@ -69,29 +69,4 @@ double expected_update(const SweepModel& m, const double* v, double gamma, int p
   return m.pair_reward[k] + gamma * expected;  // eq. 4.6
 }
 
-// Called once per state and sweep by value iteration: the loops below read the flat arrays
-// directly (the same arithmetic as expected_update, without its per-pair branch).
-double bellman_optimality_backup(const SweepModel& m, const double* v, double gamma, State s) {
-  const int* pair_begin = m.state_pair_begin.data();
-  const double* reward = m.pair_reward.data();
-  const State* next = m.outcome_next.data();
-  if (pair_begin[s] == pair_begin[s + 1]) return 0.0;  // terminal
-  // v'(s) = max_a [ r(s,a) + γ Σ_s' p(s'|s,a) v(s') ]              (S&B eq. 4.10)
-  double best = -std::numeric_limits<double>::infinity();
-  if (m.deterministic) {  // one successor per pair, p = 1: q(s,a) = r(s,a) + γ v(s')
-    for (int k = pair_begin[s]; k < pair_begin[s + 1]; ++k) {
-      best = std::max(best, reward[k] + gamma * v[next[k]]);
-    }
-    return best;
-  }
-  const int* outcome_begin = m.pair_outcome_begin.data();
-  const double* prob = m.outcome_prob.data();
-  for (int k = pair_begin[s]; k < pair_begin[s + 1]; ++k) {
-    double expected = 0.0;  // Σ_s' p(s'|s,a) v(s')
-    for (int j = outcome_begin[k]; j < outcome_begin[k + 1]; ++j) expected += prob[j] * v[next[j]];
-    best = std::max(best, reward[k] + gamma * expected);
-  }
-  return best;
-}
-
 }  // namespace rl::tabular
