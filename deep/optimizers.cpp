@@ -15,6 +15,11 @@ void require_positive(const char* option, double v) {
     throw InvalidOption(fmt::format("{} = {}; allowed (0, ∞)", option, v));
   }
 }
+void require_non_negative(const char* option, double v) {
+  if (!(v >= 0.0) || !std::isfinite(v)) {
+    throw InvalidOption(fmt::format("{} = {}; allowed [0, ∞)", option, v));
+  }
+}
 void require_unit_interval(const char* option, double v) {
   if (!(v >= 0.0 && v < 1.0))
     throw InvalidOption(fmt::format("{} = {}; allowed [0, 1)", option, v));
@@ -49,6 +54,11 @@ void Sgd::step(Eigen::Ref<Eigen::VectorXd> params, const Eigen::Ref<const Eigen:
   params -= options_.learning_rate * v_;  // θ ← θ − lr v
 }
 
+void Sgd::set_learning_rate(double learning_rate) {
+  require_non_negative("Sgd::set_learning_rate", learning_rate);
+  options_.learning_rate = learning_rate;
+}
+
 void Sgd::reset() {
   v_.setZero();
   t_ = 0;
@@ -79,6 +89,11 @@ void RmsProp::step(Eigen::Ref<Eigen::VectorXd> params,
     // θ ← θ − lr g / √(s − m² + ε)   (s ≥ m² by Jensen, up to rounding)
     params.array() -= lr * grads.array() / (s_.array() - m_.array().square() + eps).sqrt();
   }
+}
+
+void RmsProp::set_learning_rate(double learning_rate) {
+  require_non_negative("RmsProp::set_learning_rate", learning_rate);
+  options_.learning_rate = learning_rate;
 }
 
 void RmsProp::reset() {
@@ -113,6 +128,11 @@ void Adam::step(Eigen::Ref<Eigen::VectorXd> params,
   const double c1 = 1.0 / (1.0 - beta1_power_), c2 = 1.0 / (1.0 - beta2_power_);
   params.array() -=
       options_.learning_rate * (c1 * m_.array()) / ((c2 * v_.array()).sqrt() + options_.epsilon);
+}
+
+void Adam::set_learning_rate(double learning_rate) {
+  require_non_negative("Adam::set_learning_rate", learning_rate);
+  options_.learning_rate = learning_rate;
 }
 
 void Adam::reset() {

@@ -24,6 +24,12 @@ class Optimizer {
   void step(Mlp& net) { step(net.parameters(), net.gradients()); }
   // Forget the state (moments, step count), as if newly constructed.
   virtual void reset() = 0;
+  // The step size lr of the update rule. set_learning_rate changes it from the next step() on
+  // and keeps the state (moments, step count), for a schedule such as a linear decay. lr ≥ 0 and
+  // finite (rl::InvalidOption otherwise); at 0 a step leaves the parameters where they are while
+  // the moments still follow the gradients.
+  virtual double learning_rate() const = 0;
+  virtual void set_learning_rate(double learning_rate) = 0;
   long long steps_done() const { return t_; }
   Eigen::Index size() const { return n_; }
 
@@ -49,6 +55,8 @@ class Sgd final : public Optimizer {
             const Eigen::Ref<const Eigen::VectorXd>& grads) override;
   using Optimizer::step;
   void reset() override;
+  double learning_rate() const override { return options_.learning_rate; }
+  void set_learning_rate(double learning_rate) override;
   const SgdOptions& options() const { return options_; }
   const Eigen::VectorXd& velocity() const { return v_; }
 
@@ -79,6 +87,8 @@ class RmsProp final : public Optimizer {
             const Eigen::Ref<const Eigen::VectorXd>& grads) override;
   using Optimizer::step;
   void reset() override;
+  double learning_rate() const override { return options_.learning_rate; }
+  void set_learning_rate(double learning_rate) override;
   const RmsPropOptions& options() const { return options_; }
   const Eigen::VectorXd& mean_square() const { return s_; }
   const Eigen::VectorXd& mean() const { return m_; }  // centered only (zeros otherwise)
@@ -107,6 +117,8 @@ class Adam final : public Optimizer {
             const Eigen::Ref<const Eigen::VectorXd>& grads) override;
   using Optimizer::step;
   void reset() override;
+  double learning_rate() const override { return options_.learning_rate; }
+  void set_learning_rate(double learning_rate) override;
   const AdamOptions& options() const { return options_; }
   const Eigen::VectorXd& first_moment() const { return m_; }
   const Eigen::VectorXd& second_moment() const { return v_; }

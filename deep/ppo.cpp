@@ -9,9 +9,9 @@
 #include <string>
 #include <utility>
 
-#include "deep/option_check.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/option_check.hpp"
 
 namespace rl::deep {
 namespace {
@@ -129,9 +129,6 @@ Ppo::Ppo(const PpoOptions& options, Rng& rng)
   log_prob_weights_.setZero(m);
   entropy_weights_.setZero(m);
   value_gradient_.setZero(1, m);
-  previous_policy_.setZero(policy_.network().num_parameters());
-  previous_log_std_.setZero(policy_.log_std().size());
-  previous_value_.setZero(value_.num_parameters());
 }
 
 PpoLoss Ppo::loss_and_gradients(const OnPolicyBatch& mb) {
@@ -195,20 +192,7 @@ PpoLoss Ppo::loss_and_gradients(const OnPolicyBatch& mb) {
   return loss;
 }
 
-void Ppo::adam_step(Adam& adam, Eigen::VectorXd& params, const Eigen::VectorXd& grads,
-                    Eigen::VectorXd& previous, double lr_factor) {
-  if (lr_factor == 1.0) {
-    adam.step(params, grads);
-    return;
-  }
-  // An Adam step of size lr_factor · lr: Adam's step is proportional to lr, so take the step at
-  // lr and scale the change (the Optimizer interface has no learning-rate setter).
-  previous = params;
-  adam.step(params, grads);
-  params = previous + lr_factor * (params - previous);
-}
-
-PpoLoss Ppo::update_minibatch(const OnPolicyBatch& minibatch, double lr_factor) {
+PpoLoss Ppo::update_minibatch(const OnPolicyBatch& minibatch) {
   PpoLoss loss = loss_and_gradients(minibatch);
   Eigen::VectorXd& policy_grad = policy_.network().gradients();
   Eigen::VectorXd& log_std_grad = policy_.log_std_gradient();  // empty for discrete actions
@@ -216,11 +200,9 @@ PpoLoss Ppo::update_minibatch(const OnPolicyBatch& minibatch, double lr_factor) 
   const double max_norm = options_.max_grad_norm > 0.0 ? options_.max_grad_norm
                                                        : std::numeric_limits<double>::infinity();
   loss.grad_norm = clip_joint_gradient_norm({&policy_grad, &log_std_grad, &value_grad}, max_norm);
-  adam_step(policy_adam_, policy_.network().parameters(), policy_grad, previous_policy_, lr_factor);
-  if (policy_.continuous()) {
-    adam_step(*log_std_adam_, policy_.log_std(), log_std_grad, previous_log_std_, lr_factor);
-  }
-  adam_step(value_adam_, value_.parameters(), value_grad, previous_value_, lr_factor);
+  policy_adam_.step(policy_.network().parameters(), policy_grad);
+  if (policy_.continuous()) log_std_adam_->step(policy_.log_std(), log_std_grad);
+  value_adam_.step(value_.parameters(), value_grad);
   ++updates_;
   return loss;
 }
@@ -250,10 +232,14 @@ UpdateStats Ppo::update_rollout(Rng& rng) {
   collector_.compute_advantages(options_.gamma, options_.gae_lambda);
   const int n = collector_.batch().size();
   const int m = minibatch_.size();
-  const double lr_factor = options_.anneal_learning_rate
-                               ? std::max(0.0, 1.0 - static_cast<double>(steps_done()) /
-                                                         static_cast<double>(options_.total_steps))
-                               : 1.0;
+  if (options_.anneal_learning_rate) {  // lr · (1 − steps_done / total_steps), down to 0
+    const double lr =
+        options_.learning_rate * std::max(0.0, 1.0 - static_cast<double>(steps_done()) /
+                                                         static_cast<double>(options_.total_steps));
+    policy_adam_.set_learning_rate(lr);
+    value_adam_.set_learning_rate(lr);
+    if (log_std_adam_) log_std_adam_->set_learning_rate(lr);
+  }
   UpdateStats stats;
   stats.policy_loss = stats.value_loss = stats.entropy = stats.clip_fraction = 0.0;
   double last_epoch_kl = 0.0, last_epoch_k3 = 0.0;
@@ -264,7 +250,7 @@ UpdateStats Ppo::update_rollout(Rng& rng) {
     }
     for (int first = 0; first + m <= n; first += m) {
       gather_minibatch(first);
-      const PpoLoss loss = update_minibatch(minibatch_, lr_factor);
+      const PpoLoss loss = update_minibatch(minibatch_);
       stats.policy_loss += loss.policy_loss;
       stats.value_loss += loss.value_loss;
       stats.entropy += loss.entropy;

@@ -17,8 +17,8 @@
 // Each minibatch: advantages normalised (Â − mean)/std within it (as OpenAI baselines, CleanRL
 // and SB3), gradients of the actor and the critic clipped together to max_grad_norm, one Adam
 // step. The learning rate optionally decays linearly to 0 over total_steps (the paper's Atari
-// setting; the step size is multiplied by 1 − steps_done / total_steps before each rollout's
-// update).
+// setting): each rollout's update runs at lr · (1 − steps_done / total_steps), steps_done
+// including that rollout, set on the Adam optimizers with set_learning_rate before its epochs.
 //
 // Defaults (tuned for CartPole-v1, close to CleanRL's ppo.py): 8 environments × 128 steps,
 // 4 minibatches of 256, 4 epochs, γ = 0.99, λ = 0.95, ε = 0.2, c1 = 0.5, c2 = 0.01, Adam lr 2.5e-4
@@ -125,13 +125,16 @@ class Ppo final : public PolicyLearner {
   // The loss of a minibatch (advantages used as given) and its gradients, left in
   // policy().network().gradients(), policy().log_std_gradient() and value().gradients().
   PpoLoss loss_and_gradients(const OnPolicyBatch& minibatch);
-  // loss_and_gradients, joint gradient clipping and one Adam step (step size × lr_factor).
-  PpoLoss update_minibatch(const OnPolicyBatch& minibatch, double lr_factor = 1.0);
+  // loss_and_gradients, joint gradient clipping and one Adam step at learning_rate().
+  PpoLoss update_minibatch(const OnPolicyBatch& minibatch);
   // On the collector's full rollout: GAE, the E epochs of shuffled minibatches (order from rng),
   // then the β rule (adaptive_kl). Returns the means over its minibatch steps.
   UpdateStats update_rollout(Rng& rng);
 
   double kl_coefficient() const { return beta_; }  // β
+  // The Adam step size of the last rollout's update (options().learning_rate before the first,
+  // and always without annealing).
+  double learning_rate() const { return policy_adam_.learning_rate(); }
   StochasticPolicy& policy() { return policy_; }
   const StochasticPolicy& policy() const { return policy_; }
   Mlp& value() { return value_; }
@@ -142,8 +145,6 @@ class Ppo final : public PolicyLearner {
 
  private:
   void gather_minibatch(int first);  // samples order_[first .. first + M) into minibatch_
-  void adam_step(Adam& adam, Eigen::VectorXd& params, const Eigen::VectorXd& grads,
-                 Eigen::VectorXd& previous, double lr_factor);
 
   PpoOptions options_;
   RolloutCollector collector_;
@@ -159,7 +160,6 @@ class Ppo final : public PolicyLearner {
   std::vector<double> normalized_;
   Eigen::VectorXd ratio_, log_prob_weights_, entropy_weights_;
   Eigen::MatrixXd value_gradient_;
-  Eigen::VectorXd previous_policy_, previous_log_std_, previous_value_;  // for lr_factor
 };
 
 }  // namespace rl::deep

@@ -1,5 +1,6 @@
 // Optimizers: two steps of SGD-momentum, RMSProp (plain and centered) and Adam against numbers
-// worked out from the formulas in the header; reset, the Mlp overload, clipping, option checks.
+// worked out from the formulas in the header; a learning rate changed between steps, reset, the
+// Mlp overload, clipping, option checks.
 //
 // Every case starts from θ₀ = (1, −2) and applies the fixed gradients g₁ = (0.5, −1), then
 // g₂ = (0.1, 0.2).
@@ -109,6 +110,54 @@ TEST(Adam, TwoStepsByHand) {
   EXPECT_NEAR(theta[0], 0.8196959063846518, 1e-15);
   EXPECT_NEAR(theta[1], -1.8488973939904947, 1e-15);
   EXPECT_EQ(adam.steps_done(), 2);
+}
+
+TEST(Optimizers, SetLearningRateChangesTheNextStepOnly) {
+  // Each optimizer takes its first step at one rate, then the second at another; the state
+  // (moments, step count) carries over, so only the step size of the second step changes.
+  // SGD, lr 0.1 then 0.05: θ₁ = (0.95, −1.9) as above, v₂ = (0.55, −0.7),
+  // θ₂ = θ₁ − 0.05 v₂ = (0.9225, −1.865).
+  Sgd sgd(2, {.learning_rate = 0.1, .momentum = 0.9});
+  Eigen::VectorXd theta = theta0;
+  sgd.step(theta, g1);
+  sgd.set_learning_rate(0.05);
+  EXPECT_EQ(sgd.learning_rate(), 0.05);
+  sgd.step(theta, g2);
+  EXPECT_NEAR(theta[0], 0.9225, 1e-15);
+  EXPECT_NEAR(theta[1], -1.865, 1e-15);
+  // RMSProp (ρ 0.9), lr 0.01 then 0.02: s₂ = (0.0235, 0.094) as above,
+  // θ₂ = θ₁ − 0.02 (0.1/√0.0235, 0.2/√0.094) = (0.955330664788311, −1.9814237854338532).
+  RmsProp rms(2, {.learning_rate = 0.01, .decay = 0.9, .epsilon = 1e-8});
+  theta = theta0;
+  rms.step(theta, g1);
+  rms.set_learning_rate(0.02);
+  rms.step(theta, g2);
+  EXPECT_NEAR(theta[0], 0.955330664788311, 1e-15);
+  EXPECT_NEAR(theta[1], -1.9814237854338532, 1e-15);
+  // Adam, lr 0.1 then 0.05: m̂₂, v̂₂ as in TwoStepsByHand, θ₂ = θ₁ − 0.05 m̂₂/(√v̂₂ + ε)
+  // = (0.8598479541923258, −1.8744486974952472), half the second step of lr 0.1.
+  Adam adam(2, {.learning_rate = 0.1, .beta1 = 0.9, .beta2 = 0.999, .epsilon = 1e-8});
+  theta = theta0;
+  adam.step(theta, g1);
+  adam.set_learning_rate(0.05);
+  EXPECT_EQ(adam.learning_rate(), 0.05);
+  EXPECT_EQ(adam.options().learning_rate, 0.05);
+  adam.step(theta, g2);
+  EXPECT_NEAR(adam.first_moment()[0], 0.055, 1e-16);
+  EXPECT_NEAR(theta[0], 0.8598479541923258, 1e-15);
+  EXPECT_NEAR(theta[1], -1.8744486974952472, 1e-15);
+  EXPECT_EQ(adam.steps_done(), 2);
+  // At 0 a step leaves the parameters where they are, and the moments still move.
+  Optimizer& optimizer = adam;  // through the base class
+  optimizer.set_learning_rate(0.0);
+  const Eigen::VectorXd before = theta;
+  optimizer.step(theta, g1);
+  EXPECT_EQ(theta, before);
+  EXPECT_NEAR(adam.first_moment()[0], 0.9 * 0.055 + 0.1 * 0.5, 1e-16);
+  EXPECT_THROW(adam.set_learning_rate(-1e-3), InvalidOption);
+  EXPECT_THROW(sgd.set_learning_rate(std::nan("")), InvalidOption);
+  EXPECT_THROW(rms.set_learning_rate(INFINITY), InvalidOption);
+  EXPECT_EQ(adam.learning_rate(), 0.0);  // unchanged by the rejected values
 }
 
 TEST(Optimizers, ResetStartsOver) {

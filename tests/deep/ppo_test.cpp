@@ -13,15 +13,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "deep/cartpole.hpp"
-#include "deep/policy_heads.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/cartpole.hpp"
+#include "deep/policy_heads.hpp"
 
 namespace rl::deep {
 namespace {
@@ -286,9 +287,27 @@ TEST(Ppo, AnnealedLearningRateReachesZeroAtTotalSteps) {
     ppo.train(8, rng);
     if (anneal) {
       EXPECT_EQ(all_parameters(ppo), before);
+      EXPECT_EQ(ppo.learning_rate(), 0.0);
     } else {
       EXPECT_NE(all_parameters(ppo), before);
+      EXPECT_EQ(ppo.learning_rate(), o.learning_rate);
     }
+  }
+}
+
+TEST(Ppo, AnnealedLearningRateIsLinearInTheStepsDone) {
+  // total_steps = 4 rollouts of 8 steps. steps_done counts the rollout just collected, so the
+  // three updates run at lr · (1 − 8/32), lr · (1 − 16/32), lr · (1 − 24/32) = 0.75, 0.5 and
+  // 0.25 of lr = 1e-3.
+  Rng rng = make_rng(4);
+  PpoOptions o = tiny(false, PpoVariant::clip);
+  o.learning_rate = 1e-3;
+  o.total_steps = 32;
+  Ppo ppo(o, rng);
+  EXPECT_EQ(ppo.learning_rate(), 1e-3);
+  for (const double expected : {0.75e-3, 0.5e-3, 0.25e-3}) {
+    ppo.train(8, rng);
+    EXPECT_DOUBLE_EQ(ppo.learning_rate(), expected) << ppo.steps_done();
   }
 }
 
@@ -306,15 +325,19 @@ TEST(Ppo, SameSeedSameParameters) {
 
 TEST(Ppo, LearnsCartPoleAShortRun) {
   // 30,720 steps (30 rollouts) of the CartPole defaults. A uniformly random policy averages ≈ 22
-  // steps per episode; this seed's greedy policy reached a best test mean of 253 (measured, dev
-  // build). The bound 150 over 20 test episodes is far above chance and below what learning gives.
-  Rng rng = make_rng(7);
-  Ppo ppo({}, rng);
-  CartPole test_env;
-  const TrainerResult r = train_policy(
-      ppo, test_env, rng, {.epochs = 3, .steps_per_epoch = 10240, .test_episodes = 20});
-  RecordProperty("best_mean", std::to_string(r.best_mean));
-  EXPECT_GT(r.best_mean, 150.0);
+  // steps per episode. The bound 150 over 20 test episodes is far above chance and below what
+  // learning gives: the best test means of seeds 1-5 were 348.6, 233.1, 277.7, 302.1 and 323.4
+  // (dev build; about 1.3 s a seed).
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Rng rng = make_rng(seed);
+    Ppo ppo({}, rng);
+    CartPole test_env;
+    const TrainerResult r = train_policy(
+        ppo, test_env, rng, {.epochs = 3, .steps_per_epoch = 10240, .test_episodes = 20});
+    RecordProperty("best_mean_seed" + std::to_string(seed), std::to_string(r.best_mean));
+    EXPECT_GT(r.best_mean, 150.0);
+  }
 }
 
 void expect_invalid(const std::function<void(PpoOptions&)>& change, const std::string& name) {
