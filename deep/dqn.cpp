@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "deep/losses.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/losses.hpp"
 
 namespace rl::deep {
 namespace {
@@ -141,8 +141,8 @@ double Dqn::epsilon_at(long long step) const {
   return options_.epsilon_start + (options_.epsilon_end - options_.epsilon_start) * progress;
 }
 
-int Dqn::replay_size() const {
-  return prioritized_ ? prioritized_->size() : uniform_->size();
+const ReplayBuffer& Dqn::replay() const {
+  return prioritized_ ? prioritized_->buffer() : *uniform_;
 }
 
 const Eigen::VectorXd& Dqn::q_values(std::span<const double> obs) const {
@@ -169,47 +169,60 @@ int Dqn::act(std::span<const double> obs, Rng& rng) const {
   return greedy(obs);
 }
 
-void Dqn::batch_q(Mlp& net, const Eigen::MatrixXd& obs, Eigen::MatrixXd& out) {
-  const Eigen::MatrixXd& raw = net.forward(obs);
-  if (options_.dueling) {
-    dueling_combine(raw, out);
-  } else {
-    out = raw;
+// ---- the targets, one function per variant --------------------------------------------------
+
+void dqn_targets(const ReplayBatch& batch, const Eigen::MatrixXd& next_q_target,
+                 Eigen::VectorXd& y) {
+  y.resize(batch.size());
+  for (int j = 0; j < batch.size(); ++j) {
+    const double bootstrap = next_q_target.col(j).maxCoeff();  // max_a Q(s′, a; θ⁻)
+    // y = r + γ^k (1 − terminated) · bootstrap: truncation does not stop the bootstrap.
+    y(j) = batch.rewards(j) + batch.discounts(j) * (1.0 - batch.terminated(j)) * bootstrap;
   }
 }
 
-void Dqn::compute_targets(const ReplayBatch& batch, Eigen::VectorXd& targets) {
-  const int b = batch.size();
-  if (q_.cols() != b) resize_workspace(b);
-  targets.resize(b);
-  batch_q(target_, batch.next_obs, next_q_target_);                           // Q(s′, ·; θ⁻)
-  if (options_.double_dqn) batch_q(online_, batch.next_obs, next_q_online_);  // Q(s′, ·; θ)
-  for (int j = 0; j < b; ++j) {
-    double bootstrap = 0.0;
-    if (options_.double_dqn) {
-      Eigen::Index a_star = 0;
-      next_q_online_.col(j).maxCoeff(&a_star);  // argmax by the online network …
-      bootstrap = next_q_target_(a_star, j);    // … evaluated by the target network
-    } else {
-      bootstrap = next_q_target_.col(j).maxCoeff();  // max_a Q(s′, a; θ⁻)
-    }
-    // y = r + γ^k (1 − terminated) · bootstrap: truncation does not stop the bootstrap.
-    targets(j) = batch.rewards(j) + batch.discounts(j) * (1.0 - batch.terminated(j)) * bootstrap;
+void double_dqn_targets(const ReplayBatch& batch, const Eigen::MatrixXd& next_q_online,
+                        const Eigen::MatrixXd& next_q_target, Eigen::VectorXd& y) {
+  y.resize(batch.size());
+  for (int j = 0; j < batch.size(); ++j) {
+    Eigen::Index a_star = 0;
+    next_q_online.col(j).maxCoeff(&a_star);             // argmax by the online network …
+    const double bootstrap = next_q_target(a_star, j);  // … evaluated by the target network
+    y(j) = batch.rewards(j) + batch.discounts(j) * (1.0 - batch.terminated(j)) * bootstrap;
   }
+}
+
+// ---- DQN (Mnih et al. 2015, Algorithm 1) ------------------------------------------------------
+
+DqnUpdate Dqn::observe(const Transition& t, Rng& rng) {
+  store(t);  // into the replay memory D
+  ++steps_;
+  epsilon_ = epsilon_at(steps_);
+
+  DqnUpdate u;
+  if (steps_ >= options_.learning_starts && steps_ % options_.train_frequency == 0 &&
+      replay_size() >= options_.batch_size) {
+    sample_batch(rng);  // a random minibatch of transitions from D
+    u = train_on(batch_);
+    // Prioritized replay: p_j ← |δ_j| + ε for the transitions just replayed.
+    if (prioritized_) prioritized_->update_priorities(batch_.indices, td_);
+  }
+  if (steps_ % options_.target_update_interval == 0) {  // every C steps: θ⁻ ← θ
+    update_target();
+    u.target_updated = true;
+  }
+  u.epsilon = epsilon_;
+  return u;
 }
 
 DqnUpdate Dqn::train_on(const ReplayBatch& batch) {
   const int b = batch.size();
   if (q_.cols() != b) resize_workspace(b);
-  compute_targets(batch, y_);  // uses θ⁻ (and θ for Double DQN) on s′, before the pass on s
+  compute_targets(batch, y_);         // y_j from θ⁻ on s′_j, before the pass on s_j
+  forward_q(online_, batch.obs, q_);  // Q(s_j, ·; θ), cached for the backward pass
 
-  // Forward pass on s (cached for backward), and the loss on the actions taken only.
-  const Eigen::MatrixXd& raw = online_.forward(batch.obs);
-  if (options_.dueling) {
-    dueling_combine(raw, q_);
-  } else {
-    q_ = raw;
-  }
+  // The loss on the actions taken only: Q(s_j, a_j; θ) against y_j, the other actions keep their
+  // own value as target (no gradient). w_j = 1, or prioritized replay's importance weights.
   loss_target_ = q_;
   mask_.setZero();
   double sum_q = 0.0;
@@ -227,12 +240,7 @@ DqnUpdate Dqn::train_on(const ReplayBatch& batch) {
                : mse_loss(q_, loss_target_, dq_, weighting);
 
   // Backward pass and one Adam step on the (clipped) gradient.
-  if (options_.dueling) {
-    dueling_backward(dq_, dstreams_);
-    online_.backward(dstreams_);
-  } else {
-    online_.backward(dq_);
-  }
+  online_.backward(backward_q(dq_));
   u.grad_norm = options_.max_grad_norm > 0.0
                     ? clip_gradient_norm(online_.gradients(), options_.max_grad_norm)
                     : online_.gradients().norm();
@@ -246,16 +254,36 @@ DqnUpdate Dqn::train_on(const ReplayBatch& batch) {
   return u;
 }
 
-void Dqn::update_target() {
-  if (options_.tau >= 1.0) {
-    target_.copy_from(online_);  // θ⁻ ← θ
+void Dqn::compute_targets(const ReplayBatch& batch, Eigen::VectorXd& targets) {
+  if (q_.cols() != batch.size()) resize_workspace(batch.size());
+  forward_q(target_, batch.next_obs, next_q_target_);  // Q(s′, ·; θ⁻)
+  if (options_.double_dqn) {
+    forward_q(online_, batch.next_obs, next_q_online_);  // Q(s′, ·; θ)
+    double_dqn_targets(batch, next_q_online_, next_q_target_, targets);
   } else {
-    target_.soft_update(online_, options_.tau);  // θ⁻ ← τ θ + (1 − τ) θ⁻
+    dqn_targets(batch, next_q_target_, targets);
   }
 }
 
-DqnUpdate Dqn::observe(const Transition& t, Rng& rng) {
-  // Store: through the n-step accumulator (with n = 1 it passes t on with discount γ).
+// ---- the variants' other places -------------------------------------------------------------
+
+void Dqn::forward_q(Mlp& net, const Eigen::MatrixXd& obs, Eigen::MatrixXd& out) {
+  const Eigen::MatrixXd& raw = net.forward(obs);
+  if (options_.dueling) {
+    dueling_combine(raw, out);  // Q = V + A − mean A
+  } else {
+    out = raw;
+  }
+}
+
+const Eigen::MatrixXd& Dqn::backward_q(const Eigen::MatrixXd& dq) {
+  if (!options_.dueling) return dq;
+  dueling_backward(dq, dstreams_);
+  return dstreams_;
+}
+
+void Dqn::store(const Transition& t) {
+  // Through the n-step accumulator (with n = 1 it passes t on with discount γ).
   const int ready = n_step_.push(t);
   for (int i = 0; i < ready; ++i) {
     if (prioritized_) {
@@ -264,27 +292,22 @@ DqnUpdate Dqn::observe(const Transition& t, Rng& rng) {
       uniform_->add(n_step_.emitted(i), n_step_.emitted_discount(i));
     }
   }
-  ++steps_;
-  epsilon_ = epsilon_at(steps_);
+}
 
-  DqnUpdate u;
-  if (steps_ >= options_.learning_starts && steps_ % options_.train_frequency == 0 &&
-      replay_size() >= options_.batch_size) {
-    if (prioritized_) {
-      prioritized_->sample(batch_, rng, annealed_beta(prioritized_->options(), steps_));
-      u = train_on(batch_);
-      prioritized_->update_priorities(batch_.indices, td_);
-    } else {
-      uniform_->sample(batch_, rng);
-      u = train_on(batch_);
-    }
+void Dqn::sample_batch(Rng& rng) {
+  if (prioritized_) {
+    prioritized_->sample(batch_, rng, annealed_beta(prioritized_->options(), steps_));
+  } else {
+    uniform_->sample(batch_, rng);
   }
-  if (steps_ % options_.target_update_interval == 0) {
-    update_target();
-    u.target_updated = true;
+}
+
+void Dqn::update_target() {
+  if (options_.tau >= 1.0) {
+    target_.copy_from(online_);  // θ⁻ ← θ
+  } else {
+    target_.soft_update(online_, options_.tau);  // θ⁻ ← τ θ + (1 − τ) θ⁻
   }
-  u.epsilon = epsilon_;
-  return u;
 }
 
 void Dqn::load(const std::string& path) {

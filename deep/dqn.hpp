@@ -13,16 +13,26 @@
 // k_j = 1 for one-step transitions; with n-step returns r_j is R^(n) and k_j the steps summed
 // (deep/n_step.hpp). w_j = 1 except with prioritized replay (deep/prioritized_replay.hpp).
 //
-// Options, each a few lines of train_on() / observe():
-//   - target network: θ⁻ ← τ θ + (1 − τ) θ⁻ every target_update_interval steps; τ = 1 is the
-//     paper's hard copy every C steps, τ = 0.005 every step is Polyak averaging (Lillicrap 2016);
-//   - Double DQN (van Hasselt, Guez & Silver 2016): the online network picks a′, the target one
+// Plain DQN is observe() (store, sample, train_on, sync θ⁻ every C steps), train_on() (targets,
+// the loss on the actions taken, one Adam step) and dqn_targets(). Each extension is one visible
+// change at one named place:
+//   - Double DQN (van Hasselt, Guez & Silver 2016, "Deep reinforcement learning with double
+//     Q-learning"): double_dqn_targets(), the online network picks a′ and the target one
 //     evaluates it, which removes most of max's overestimation bias;
-//   - Dueling head (Wang et al. 2016, eq. 9): the last layer outputs V(s) and A(s, ·), combined as
-//     Q(s, a) = V(s) + A(s, a) − (1/|A|) Σ_a′ A(s, a′) (dueling_combine below). The two streams
-//     share the hidden layers (the paper gives each its own fully connected layer as well);
-//     the combination is linear and has no parameters, so its backward pass is two lines;
-//   - prioritized replay (Schaul et al. 2016) and n-step returns (Sutton & Barto §7.1);
+//   - Dueling head (Wang et al. 2016, "Dueling network architectures for deep reinforcement
+//     learning", eq. 9): a choice of network head, forward_q() / backward_q(). The last layer
+//     outputs V(s) and A(s, ·), combined as Q(s, a) = V(s) + A(s, a) − (1/|A|) Σ_a′ A(s, a′)
+//     (dueling_combine below). The two streams share the hidden layers (the paper gives each its
+//     own fully connected layer as well); the combination is linear and has no parameters, so
+//     its backward pass is two lines;
+//   - prioritized replay (Schaul, Quan, Antonoglou & Silver 2016, "Prioritized experience
+//     replay"): sample_batch() draws by priority and fills the importance weights w_j of the
+//     loss, and observe() sets the sampled priorities from the new TD errors;
+//   - n-step returns (Sutton & Barto §7.1): store() passes transitions through the n-step
+//     accumulator, and the stored discount γ^k carries into the target;
+//   - target network: θ⁻ ← τ θ + (1 − τ) θ⁻ every target_update_interval steps (update_target);
+//     τ = 1 is the paper's hard copy every C steps, τ = 0.005 every step is Polyak averaging
+//     (Lillicrap et al. 2016);
 //   - Huber loss (or MSE) and gradient clipping by global norm; Adam.
 //
 // Behaviour: ε-greedy with ε decayed linearly from epsilon_start to epsilon_end over the first
@@ -96,6 +106,17 @@ void dueling_combine(const Eigen::Ref<const Eigen::MatrixXd>& streams, Eigen::Ma
 // Its backward pass: given G = dL/dQ (A×B), dL/dV = Σ_a G(a) and dL/dA(a) = G(a) − mean_a′ G(a′).
 void dueling_backward(const Eigen::Ref<const Eigen::MatrixXd>& dq, Eigen::MatrixXd& dstreams);
 
+// The targets y_j of a batch, one function per variant, from the networks' outputs on s′_j
+// (A×B: row a, column j is Q(s′_j, a)). y is resized to the batch.
+// DQN (Mnih et al. 2015): y_j = r_j + γ^k_j (1 − terminated_j) max_a Q(s′_j, a; θ⁻).
+void dqn_targets(const ReplayBatch& batch, const Eigen::MatrixXd& next_q_target,
+                 Eigen::VectorXd& y);
+// Double DQN (van Hasselt et al. 2016, eq. 4): the online network selects, the target network
+// evaluates: y_j = r_j + γ^k_j (1 − terminated_j) Q(s′_j, argmax_a Q(s′_j, a; θ); θ⁻) (the first
+// of equal maxima).
+void double_dqn_targets(const ReplayBatch& batch, const Eigen::MatrixXd& next_q_online,
+                        const Eigen::MatrixXd& next_q_target, Eigen::VectorXd& y);
+
 // What one update did.
 struct DqnUpdate {
   bool trained = false;  // false: only stored (before learning_starts, or between updates)
@@ -130,7 +151,7 @@ class Dqn {
   // batch_size, which then reallocates the workspaces). Returns loss, mean Q, and writes the TD
   // errors y_j − Q(s_j, a_j) into td_errors() (prioritized replay uses them).
   DqnUpdate train_on(const ReplayBatch& batch);
-  // The targets y_j of a batch by the formula above, with the current θ and θ⁻.
+  // The targets y_j of a batch (dqn_targets, or double_dqn_targets), with the current θ and θ⁻.
   void compute_targets(const ReplayBatch& batch, Eigen::VectorXd& targets);
   // θ⁻ ← τ θ + (1 − τ) θ⁻ (τ = 1: a copy).
   void update_target();
@@ -148,7 +169,13 @@ class Dqn {
   Mlp& target() { return target_; }
   const Mlp& target() const { return target_; }
   const Eigen::VectorXd& td_errors() const { return td_; }
-  int replay_size() const;
+  // The replay memory: the uniform buffer, or the prioritized replay's storage.
+  const ReplayBuffer& replay() const;
+  // The prioritized replay (its priorities and sum tree), or nullptr without prioritized.
+  const PrioritizedReplay* prioritized_replay() const { return prioritized_.get(); }
+  // The batch of the last update observe() made (its slots, weights and transitions).
+  const ReplayBatch& last_batch() const { return batch_; }
+  int replay_size() const { return replay().size(); }
 
   // The online network to / from a file (deep/mlp.hpp's format); load() also copies it to the
   // target network. Throws as Mlp::save / Mlp::load_parameters (a different architecture too).
@@ -156,8 +183,15 @@ class Dqn {
   void load(const std::string& path);
 
  private:
-  // Q(s, ·) of a batch through `net`, with the dueling combination if enabled; writes into out.
-  void batch_q(Mlp& net, const Eigen::MatrixXd& obs, Eigen::MatrixXd& out);
+  // The network head. forward_q: Q(s, ·) of a batch through `net` into out (the output itself,
+  // or with dueling the combination of its V and A streams). backward_q: dL/d(output) of the
+  // online network from dL/dQ (dq itself, or with dueling dueling_backward's into dstreams_).
+  void forward_q(Mlp& net, const Eigen::MatrixXd& obs, Eigen::MatrixXd& out);
+  const Eigen::MatrixXd& backward_q(const Eigen::MatrixXd& dq);
+  // The replay: store() adds the transitions the n-step accumulator completes; sample_batch()
+  // fills batch_ uniformly, or by priority with importance weights (prioritized).
+  void store(const Transition& t);
+  void sample_batch(Rng& rng);
   void resize_workspace(int batch);
 
   DqnOptions options_;

@@ -10,15 +10,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <numeric>
 #include <string>
 #include <vector>
 
-#include "deep/cartpole.hpp"
-#include "deep/policy_heads.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/cartpole.hpp"
+#include "deep/policy_heads.hpp"
 
 namespace rl::deep {
 namespace {
@@ -202,17 +203,21 @@ TEST(A2c, TrainCountsStepsAndEpisodes) {
 
 TEST(A2c, LearnsCartPoleAShortRun) {
   // At most 60,000 steps with the CartPole defaults (8 envs × 5 steps, RMSProp 7e-4), stopping
-  // at a test mean of 475. A uniformly random policy averages ≈ 22 steps per episode; this seed's
-  // greedy policy reached a best test mean of 500 (measured, dev build). The bound 100 over 20
-  // test episodes is far above chance and far below what learning gives.
-  Rng rng = make_rng(6);
-  A2c a2c({}, rng);
-  CartPole test_env;
-  const TrainerResult r = train_policy(
-      a2c, test_env, rng,
-      {.epochs = 6, .steps_per_epoch = 10000, .test_episodes = 20, .stop_at_score = 475.0});
-  RecordProperty("best_mean", std::to_string(r.best_mean));
-  EXPECT_GT(r.best_mean, 100.0);
+  // at a test mean of 475. A uniformly random policy averages ≈ 22 steps per episode.
+  // The bound 100 over 20 test episodes is far above chance and far below what learning gives:
+  // the best test means of seeds 1-5 were 492.8, 478.8, 493.8, 500.0 and 496.8 (dev build; under
+  // 1 s a seed, as each stops at 475).
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Rng rng = make_rng(seed);
+    A2c a2c({}, rng);
+    CartPole test_env;
+    const TrainerResult r = train_policy(
+        a2c, test_env, rng,
+        {.epochs = 6, .steps_per_epoch = 10000, .test_episodes = 20, .stop_at_score = 475.0});
+    RecordProperty("best_mean_seed" + std::to_string(seed), std::to_string(r.best_mean));
+    EXPECT_GT(r.best_mean, 100.0);
+  }
 }
 
 void expect_invalid(const std::function<void(A2cOptions&)>& change, const std::string& name) {

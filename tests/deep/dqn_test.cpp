@@ -1,20 +1,23 @@
 // DQN (Mnih et al. 2015) and its extensions: targets by hand on networks with known outputs
 // ((1 − terminated), never (1 − truncated); Double DQN; n-step discounts), the dueling
 // aggregation by hand, one training step by hand, the ε schedule, target updates, prioritized
-// replay priorities, save/load, and a short seeded run on CartPole.
+// replay priorities read through the agent's replay accessors, save/load, and short seeded runs
+// on CartPole.
 #include "deep/dqn.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
-#include "deep/cartpole.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/cartpole.hpp"
 
 namespace rl::deep {
 namespace {
@@ -88,6 +91,38 @@ TEST(Dqn, DoubleDqnTargetDiffersFromDqn) {
     agent.compute_targets(batch, y);
     for (int j = 0; j < 4; ++j) EXPECT_NEAR(y(j), double_dqn ? 3.7 : 5.5, 1e-12);
   }
+}
+
+TEST(DqnTargets, DqnAndDoubleDqnByHandOnTwoSamples) {
+  // Sample 0: r = 1, discount 0.9; Q(s′, ·; θ⁻) = (2, 4), Q(s′, ·; θ) = (3, 1).
+  // Sample 1: r = −0.5, discount 0.81 (two steps at γ = 0.9); Q(s′, ·; θ⁻) = (−1, 0.5),
+  //           Q(s′, ·; θ) = (0, −2).
+  //   DQN:        y = (1 + 0.9·max(2, 4), −0.5 + 0.81·max(−1, 0.5)) = (4.6, −0.095)
+  //   Double DQN: the online network picks a′ = 0 in both, so
+  //               y = (1 + 0.9·2, −0.5 + 0.81·(−1)) = (2.8, −1.31)
+  ReplayBatch batch(2, 2);
+  batch.rewards << 1.0, -0.5;
+  batch.discounts << 0.9, 0.81;
+  batch.terminated << 0.0, 0.0;
+  Eigen::MatrixXd next_target(2, 2), next_online(2, 2);
+  next_target << 2, -1,  //
+      4, 0.5;
+  next_online << 3, 0,  //
+      1, -2;
+  Eigen::VectorXd y;
+  dqn_targets(batch, next_target, y);
+  ASSERT_EQ(y.size(), 2);
+  EXPECT_NEAR(y(0), 4.6, 1e-15);
+  EXPECT_NEAR(y(1), -0.095, 1e-15);
+  double_dqn_targets(batch, next_online, next_target, y);
+  EXPECT_NEAR(y(0), 2.8, 1e-15);
+  EXPECT_NEAR(y(1), -1.31, 1e-15);
+  // A terminated sample keeps only its reward.
+  batch.terminated << 0.0, 1.0;
+  dqn_targets(batch, next_target, y);
+  EXPECT_EQ(y(1), -0.5);
+  double_dqn_targets(batch, next_online, next_target, y);
+  EXPECT_EQ(y(1), -0.5);
 }
 
 TEST(Dqn, TargetUsesTheStoredDiscount) {
@@ -303,25 +338,21 @@ TEST(Dqn, PolyakTargetUpdate) {
 }
 
 TEST(Dqn, PrioritizedReplayGetsTheNewTdErrors) {
-  // After each update the sampled slots have priority p = |δ| + ε with the δ of that update, and
-  // the sum tree holds p^α. The agent's replay is private, so the agent is mirrored step by step:
-  // a replay of the same capacity and options stores the same transitions, draws from an equal
-  // random stream, trains a network initialised like the agent's (train_on) and sets the
-  // priorities from that batch's TD errors. The mirror's priorities are checked by hand against
-  // |δ_j| + ε; the agent then draws the same slots at every later update (and so ends with the
-  // same TD errors and weights) only if it stored the same priorities. ε = 0.25 is large against
-  // the |δ| here, so a priority without ε (or δ², or no update) changes which slots are drawn.
+  // After each update the slots of the batch it sampled have priority p = |δ| + ε with the δ of
+  // that update, the sum tree holds p^α, and every other slot keeps its priority (a new
+  // transition: the largest priority so far). ε = 0.25 is large against the |δ| here, so a
+  // priority without ε (or δ², or no update) fails the check.
   DqnOptions o = tiny_options();
   o.prioritized = true;
   o.per = {.alpha = 0.6, .beta_start = 0.4, .beta_steps = o.total_steps, .epsilon = 0.25};
-  Rng agent_rng = make_rng(3);
-  Rng mirror_rng = make_rng(3);
-  Dqn agent(o, agent_rng);
-  Dqn learner(o, mirror_rng);  // the same initial network; only train_on and update_target
-  PrioritizedReplay replay(o.buffer_size, 2, o.per);
-  ReplayBatch batch(2, o.batch_size);
+  Rng rng = make_rng(3);
+  Dqn agent(o, rng);
+  ASSERT_NE(agent.prioritized_replay(), nullptr);
+  const PrioritizedReplay& replay = *agent.prioritized_replay();
+  EXPECT_EQ(&agent.replay(), &replay.buffer());
   Rng data = make_rng(30);
   int updates = 0;
+  std::vector<double> before;
   for (long long step = 1; step <= 40; ++step) {
     const std::array<double, 2> s{uniform01(data), uniform01(data)};
     const std::array<double, 2> next{uniform01(data), uniform01(data)};
@@ -330,15 +361,24 @@ TEST(Dqn, PrioritizedReplayGetsTheNewTdErrors) {
                        .reward = uniform01(data),
                        .next_obs = next,
                        .terminated = step % 7 == 0};
-    const DqnUpdate u = agent.observe(t, agent_rng);
-    replay.add(t, o.gamma);
-    if (step >= o.learning_starts && replay.size() >= o.batch_size) {
-      replay.sample(batch, mirror_rng, annealed_beta(o.per, step));
-      learner.train_on(batch);
-      const Eigen::VectorXd td = learner.td_errors();
-      replay.update_priorities(batch.indices, td);
+    const int new_slot = replay.buffer().next_slot();
+    const double new_priority = replay.max_priority();
+    before.assign(static_cast<std::size_t>(o.buffer_size), 0.0);
+    for (int i = 0; i < replay.size(); ++i)
+      before[static_cast<std::size_t>(i)] = replay.priority(i);
+    before[static_cast<std::size_t>(new_slot)] = new_priority;
+    const DqnUpdate u = agent.observe(t, rng);
+    ASSERT_EQ(agent.replay_size(), std::min<int>(static_cast<int>(step), o.buffer_size));
+    EXPECT_EQ(agent.replay().at(new_slot).reward, t.reward);
+    std::vector<bool> sampled(static_cast<std::size_t>(o.buffer_size), false);
+    if (u.trained) {
+      ++updates;
+      const ReplayBatch& batch = agent.last_batch();
+      const Eigen::VectorXd& td = agent.td_errors();
+      ASSERT_EQ(batch.size(), o.batch_size);
       for (int j = 0; j < batch.size(); ++j) {
         const int slot = batch.indices[static_cast<std::size_t>(j)];
+        sampled[static_cast<std::size_t>(slot)] = true;
         int last = j;  // a slot drawn twice keeps the priority of its last occurrence
         for (int k = j + 1; k < batch.size(); ++k) {
           if (batch.indices[static_cast<std::size_t>(k)] == slot) last = k;
@@ -347,24 +387,22 @@ TEST(Dqn, PrioritizedReplayGetsTheNewTdErrors) {
         EXPECT_DOUBLE_EQ(replay.priority(slot), p) << "step " << step << " slot " << slot;
         EXPECT_NEAR(replay.tree().priority(slot), std::pow(p, 0.6), 1e-12);
       }
-      ASSERT_TRUE(u.trained) << step;
-      ++updates;
-      EXPECT_TRUE(agent.td_errors() == td) << "step " << step << "\n"
-                                           << agent.td_errors().transpose() << "\n"
-                                           << td.transpose();
     }
-    if (step % o.target_update_interval == 0) learner.update_target();
+    for (int i = 0; i < replay.size(); ++i) {
+      if (sampled[static_cast<std::size_t>(i)]) continue;
+      EXPECT_EQ(replay.priority(i), before[static_cast<std::size_t>(i)])
+          << "step " << step << " slot " << i;
+    }
   }
   EXPECT_EQ(updates, 37);  // steps 4 … 40
   EXPECT_EQ(agent.updates(), 37);
-  EXPECT_TRUE(agent.online().parameters() == learner.online().parameters());
   // Also runs with Double DQN, dueling and n-step together.
   o.double_dqn = true;
   o.dueling = true;
   o.n_step = 3;
-  Rng rng = make_rng(3);
-  Dqn all(o, rng);
-  feed(all, 30, rng);
+  Rng all_rng = make_rng(3);
+  Dqn all(o, all_rng);
+  feed(all, 30, all_rng);
   EXPECT_GT(all.updates(), 0);
   EXPECT_TRUE(std::isfinite(all.td_errors().norm()));
 }
@@ -379,6 +417,10 @@ TEST(Dqn, NStepTransitionsReachTheReplay) {
   Dqn agent(o, rng);
   feed(agent, 7, rng);
   EXPECT_EQ(agent.replay_size(), 7);
+  EXPECT_EQ(agent.prioritized_replay(), nullptr);
+  EXPECT_EQ(agent.replay().added(), 7);
+  EXPECT_NEAR(agent.replay().discount(0), 0.9 * 0.9 * 0.9, 1e-15);  // a full 3-step window
+  EXPECT_NEAR(agent.replay().discount(6), 0.9, 1e-15);              // the last step alone
   feed(agent, 2, rng);
   EXPECT_EQ(agent.replay_size(), 7);
 }
@@ -437,36 +479,41 @@ TEST(Dqn, SaveAndLoadTheNetwork) {
 
 TEST(Dqn, ShortRunOnCartPoleLearnsFarBeyondRandom) {
   // A uniformly random policy averages about 22 steps on CartPole-v1, the untrained greedy
-  // network about 9. 10,000 steps of DQN with a 4-32-32-2 network (seed 1; about 1 s in the dev
-  // build) must bring the best greedy checkpoint (10 episodes every 2,000 steps) to ≥ 100.
-  // DQN's greedy return swings between checkpoints; the best checkpoint of seeds 1–6 was
-  // 135–299 when this was written, so the bound leaves room for a different rounding (FMA,
-  // -march) without letting a broken learner through. (The full target, ≥ 475 within 100k
+  // network about 9. 10,000 steps of DQN with a 4-32-32-2 network must bring the best greedy
+  // checkpoint (10 episodes every 2,000 steps) to >= 100, for each of seeds 1-5 (about 1 s a
+  // seed in the dev build). DQN's greedy return swings between checkpoints; measured best
+  // checkpoints of seeds 1-5: 122.7, 161.3, 252.9, 289.4 and 500.0 (the untrained network:
+  // 9.6, 9.6, 9.4, 9.6 and 40.1 over 20 episodes). The bound leaves room for a different rounding
+  // (FMA, -march) without letting a broken learner through. (The full target, >= 475 within 100k
   // steps with 4-64-64-2, is measured in the release build by bench-dqn and lesson-dqn.)
-  DqnOptions o{.layer_sizes = {4, 32, 32, 2},
-               .learning_rate = 1e-3,
-               .batch_size = 64,
-               .buffer_size = 20000,
-               .learning_starts = 500,
-               .epsilon_end = 0.05,
-               .exploration_fraction = 0.2,
-               .total_steps = 10000,
-               .target_update_interval = 250};
-  Rng rng = make_rng(1);
-  Dqn agent(o, rng);
-  CartPole env;
-  CartPole eval_env;
-  Rng eval_rng = make_rng(99);
-  const double before = evaluate_greedy(agent, eval_env, 20, eval_rng).mean_return;
-  const DqnTrainingResult result = train_dqn(
-      agent, env, eval_env, rng, {.eval_every = 2000, .eval_episodes = 10, .eval_seed = 1234});
-  double best = 0.0;
-  for (const DqnEvaluation& e : result.evaluations) best = std::max(best, e.mean_return);
-  EXPECT_LT(before, 50.0);
-  EXPECT_GE(best, 100.0);
-  EXPECT_EQ(result.evaluations.size(), 5u);
-  EXPECT_EQ(result.steps, 10000);
-  EXPECT_GT(result.episodes, 20);
+  const DqnOptions o{.layer_sizes = {4, 32, 32, 2},
+                     .learning_rate = 1e-3,
+                     .batch_size = 64,
+                     .buffer_size = 20000,
+                     .learning_starts = 500,
+                     .epsilon_end = 0.05,
+                     .exploration_fraction = 0.2,
+                     .total_steps = 10000,
+                     .target_update_interval = 250};
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Rng rng = make_rng(seed);
+    Dqn agent(o, rng);
+    CartPole env;
+    CartPole eval_env;
+    Rng eval_rng = make_rng(99);
+    const double before = evaluate_greedy(agent, eval_env, 20, eval_rng).mean_return;
+    const DqnTrainingResult result = train_dqn(
+        agent, env, eval_env, rng, {.eval_every = 2000, .eval_episodes = 10, .eval_seed = 1234});
+    double best = 0.0;
+    for (const DqnEvaluation& e : result.evaluations) best = std::max(best, e.mean_return);
+    RecordProperty("best_mean_seed" + std::to_string(seed), std::to_string(best));
+    EXPECT_LT(before, 50.0);
+    EXPECT_GE(best, 100.0);
+    EXPECT_EQ(result.evaluations.size(), 5u);
+    EXPECT_EQ(result.steps, 10000);
+    EXPECT_GT(result.episodes, 20);
+  }
 }
 
 TEST(Dqn, TrainingLoopReportsEpisodesAndEvaluations) {
