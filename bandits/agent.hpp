@@ -3,7 +3,7 @@
 //
 // An agent is any class with
 //   int select(Rng& rng);                        // the arm A_t to pull at this step
-//   Update update(int arm, double reward);       // learn from R_t, say what changed
+//   ArmUpdate update(int arm, double reward);       // learn from R_t, say what changed
 //   void reset();                                // forget everything (a fresh run)
 //   std::string name() const;                    // e.g. "eps-greedy 0.1"
 //   const std::vector<double>& estimates() const;  // what it believes about each arm
@@ -24,7 +24,7 @@ namespace rl::bandits {
 //   new_estimate = old_estimate + step_size · (reward − old_estimate),
 // where the estimate is the pulled arm's Q (or posterior mean for Thompson sampling). For the
 // gradient bandit the estimate is the preference H(A), and `baseline` holds the R̄_t it used.
-struct Update {
+struct ArmUpdate {
   int arm = 0;
   double reward = 0.0;
   double old_estimate = 0.0;
@@ -36,7 +36,7 @@ struct Update {
 template <class A>
 concept BanditAgent = requires(A agent, const A& const_agent, Rng& rng, int arm, double reward) {
   { agent.select(rng) } -> std::convertible_to<int>;
-  { agent.update(arm, reward) } -> std::convertible_to<Update>;
+  { agent.update(arm, reward) } -> std::convertible_to<ArmUpdate>;
   agent.reset();
   { const_agent.name() } -> std::convertible_to<std::string>;
   { const_agent.estimates() } -> std::convertible_to<const std::vector<double>&>;

@@ -87,16 +87,16 @@ Agent parse_agent(const std::string& raw, int arms, int steps) {
     if (kind == "eps-1/t") {
       return EpsilonGreedy(
           arms,
-          {.epsilon = value(), .schedule = EpsilonSchedule::InverseTime, .decay_steps = arms});
+          {.epsilon = value(), .schedule = EpsilonDecay::InverseTime, .decay_steps = arms});
     }
     if (kind == "eps-linear") {
       return EpsilonGreedy(arms, {.epsilon = value(),
-                                  .schedule = EpsilonSchedule::Linear,
+                                  .schedule = EpsilonDecay::Linear,
                                   .decay_steps = std::max(steps, 1)});
     }
     if (kind == "eps-notes") {
       const double e = has_value ? value() : 1.0;
-      return EpsilonGreedy(arms, {.epsilon = e, .schedule = EpsilonSchedule::CourseNotes});
+      return EpsilonGreedy(arms, {.epsilon = e, .schedule = EpsilonDecay::CourseNotes});
     }
     if (kind == "optimistic") {
       return EpsilonGreedy(arms, {.epsilon = 0.0, .alpha = 0.1, .initial_value = value()});

@@ -57,7 +57,7 @@ class Agent {
 
   // The BanditAgent interface, forwarded to the agent held.
   int select(Rng& rng) { return self_->select(rng); }
-  Update update(int arm, double reward) { return self_->update(arm, reward); }
+  ArmUpdate update(int arm, double reward) { return self_->update(arm, reward); }
   void reset() { self_->reset(); }
   std::string name() const { return self_->name(); }
   const std::vector<double>& estimates() const { return self_->estimates(); }
@@ -82,7 +82,7 @@ class Agent {
     virtual ~Concept() = default;
     virtual std::unique_ptr<Concept> clone() const = 0;
     virtual int select(Rng& rng) = 0;
-    virtual Update update(int arm, double reward) = 0;
+    virtual ArmUpdate update(int arm, double reward) = 0;
     virtual void reset() = 0;
     virtual std::string name() const = 0;
     virtual const std::vector<double>& estimates() const = 0;
@@ -98,7 +98,7 @@ class Agent {
     explicit Model(T&& a) : agent(std::forward<T>(a)) {}
     std::unique_ptr<Concept> clone() const override { return std::make_unique<Model>(agent); }
     int select(Rng& rng) override { return agent.select(rng); }
-    Update update(int arm, double reward) override { return agent.update(arm, reward); }
+    ArmUpdate update(int arm, double reward) override { return agent.update(arm, reward); }
     void reset() override { agent.reset(); }
     std::string name() const override { return agent.name(); }
     const std::vector<double>& estimates() const override { return agent.estimates(); }

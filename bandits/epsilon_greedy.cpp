@@ -10,15 +10,15 @@
 
 namespace rl::bandits {
 
-std::string to_string(EpsilonSchedule schedule) {
+std::string to_string(EpsilonDecay schedule) {
   switch (schedule) {
-    case EpsilonSchedule::Constant:
+    case EpsilonDecay::Constant:
       return "constant";
-    case EpsilonSchedule::InverseTime:
+    case EpsilonDecay::InverseTime:
       return "1/t";
-    case EpsilonSchedule::Linear:
+    case EpsilonDecay::Linear:
       return "linear";
-    case EpsilonSchedule::CourseNotes:
+    case EpsilonDecay::CourseNotes:
       return "course-notes";
   }
   return "?";
@@ -26,24 +26,26 @@ std::string to_string(EpsilonSchedule schedule) {
 
 EpsilonGreedy::EpsilonGreedy(int arms, EpsilonGreedyOptions options) : options_(options) {
   if (arms < 1) {
-    throw InvalidOption(fmt::format("arms = {} is invalid; allowed: a whole number >= 1", arms));
+    throw InvalidOption(fmt::format("EpsilonGreedy.arms = {}: allowed: a whole number >= 1", arms));
   }
   if (!(options_.epsilon >= 0.0 && options_.epsilon <= 1.0)) {
-    throw InvalidOption(
-        fmt::format("epsilon = {} is invalid; allowed: a probability in [0, 1]", options_.epsilon));
+    throw InvalidOption(fmt::format(
+        "EpsilonGreedyOptions.epsilon = {}: allowed: a probability in [0, 1]", options_.epsilon));
   }
   if (options_.decay_steps < 1) {
-    throw InvalidOption(fmt::format("decay_steps = {} is invalid; allowed: a whole number >= 1",
-                                    options_.decay_steps));
+    throw InvalidOption(
+        fmt::format("EpsilonGreedyOptions.decay_steps = {}: allowed: a whole number >= 1",
+                    options_.decay_steps));
   }
   if (!(options_.alpha >= 0.0 && options_.alpha <= 1.0)) {
-    throw InvalidOption(
-        fmt::format("alpha = {} is invalid; allowed: 0 (sample averages) or a step size in (0, 1]",
-                    options_.alpha));
+    throw InvalidOption(fmt::format(
+        "EpsilonGreedyOptions.alpha = {}: allowed: 0 (sample averages) or a step size in (0, 1]",
+        options_.alpha));
   }
   if (!std::isfinite(options_.initial_value)) {
-    throw InvalidOption(fmt::format("initial_value = {} is invalid; allowed: a finite number",
-                                    options_.initial_value));
+    throw InvalidOption(
+        fmt::format("EpsilonGreedyOptions.initial_value = {}: allowed: a finite number",
+                    options_.initial_value));
   }
   q_.assign(static_cast<std::size_t>(arms), options_.initial_value);
   n_.assign(static_cast<std::size_t>(arms), 0);
@@ -54,26 +56,26 @@ double EpsilonGreedy::epsilon_at(int t) const {
   const double tau = options_.decay_steps;
   const double tt = std::max(t, 1);
   switch (options_.schedule) {
-    case EpsilonSchedule::Constant:
+    case EpsilonDecay::Constant:
       return eps;
-    case EpsilonSchedule::InverseTime:
+    case EpsilonDecay::InverseTime:
       return eps * std::min(1.0, tau / tt);
-    case EpsilonSchedule::Linear:
+    case EpsilonDecay::Linear:
       return eps * std::max(0.0, 1.0 - (tt - 1.0) / tau);
-    case EpsilonSchedule::CourseNotes:
+    case EpsilonDecay::CourseNotes:
       return eps * std::min(1.0, std::cbrt(arms() * std::log(tt) / tt));
   }
   return eps;
 }
 
 int EpsilonGreedy::select(Rng& rng) const {
-  const bool constant = options_.schedule == EpsilonSchedule::Constant;
+  const bool constant = options_.schedule == EpsilonDecay::Constant;
   const double eps = constant ? options_.epsilon : epsilon_at(t_ + 1);
   if (eps > 0.0 && uniform01(rng) < eps) return uniform_int(rng, arms());  // explore
   return argmax_random_tie(q_, rng);                                       // exploit
 }
 
-Update EpsilonGreedy::update(int arm, double reward) {
+ArmUpdate EpsilonGreedy::update(int arm, double reward) {
   check_arm(arm, arms(), "EpsilonGreedy");
   ++t_;
   ++n_[arm];
@@ -97,7 +99,7 @@ void EpsilonGreedy::reset() {
 std::string EpsilonGreedy::name() const {
   const EpsilonGreedyOptions& o = options_;
   std::string text;
-  if (o.schedule == EpsilonSchedule::Constant) {
+  if (o.schedule == EpsilonDecay::Constant) {
     if (o.epsilon == 0.0) {
       text = "greedy";
     } else if (o.epsilon == 1.0) {
@@ -105,7 +107,7 @@ std::string EpsilonGreedy::name() const {
     } else {
       text = fmt::format("eps-greedy {:g}", o.epsilon);
     }
-  } else if (o.schedule == EpsilonSchedule::CourseNotes) {
+  } else if (o.schedule == EpsilonDecay::CourseNotes) {
     text = o.epsilon == 1.0 ? "eps-greedy (K ln t/t)^1/3"
                             : fmt::format("eps-greedy {:g}(K ln t/t)^1/3", o.epsilon);
   } else {

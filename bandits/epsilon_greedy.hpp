@@ -25,11 +25,11 @@
 
 namespace rl::bandits {
 
-enum class EpsilonSchedule { Constant, InverseTime, Linear, CourseNotes };
+enum class EpsilonDecay { Constant, InverseTime, Linear, CourseNotes };
 
 struct EpsilonGreedyOptions {
   double epsilon = 0.1;  // ε in [0, 1]: the rate, or the starting rate of a decaying schedule
-  EpsilonSchedule schedule = EpsilonSchedule::Constant;
+  EpsilonDecay schedule = EpsilonDecay::Constant;
   int decay_steps = 1000;      // τ ≥ 1, for InverseTime and Linear
   double alpha = 0.0;          // 0: sample averages; in (0, 1]: constant step size α
   double initial_value = 0.0;  // Q_1(a), any finite number; 5 is the optimistic one of Fig 2.3
@@ -40,7 +40,7 @@ class EpsilonGreedy {
   EpsilonGreedy(int arms, EpsilonGreedyOptions options = {});  // validates
 
   int select(Rng& rng) const;
-  Update update(int arm, double reward);
+  ArmUpdate update(int arm, double reward);
   void reset();
   std::string name() const;  // "eps-greedy 0.1", "greedy Q1=5 alpha=0.1", ...
 
@@ -60,6 +60,6 @@ class EpsilonGreedy {
   int t_ = 0;
 };
 
-std::string to_string(EpsilonSchedule schedule);  // "constant", "1/t", "linear", "course-notes"
+std::string to_string(EpsilonDecay schedule);  // "constant", "1/t", "linear", "course-notes"
 
 }  // namespace rl::bandits

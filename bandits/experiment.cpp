@@ -31,23 +31,24 @@ Estimate estimate(double sum, double sum_sq, int n) {
 void validate(const ExperimentOptions& o) {
   if (o.runs < 1 || o.runs > 100'000'000) {
     throw InvalidOption(
-        fmt::format("runs = {} is invalid; allowed: a whole number in [1, 1e8]", o.runs));
+        fmt::format("ExperimentOptions.runs = {}: allowed: a whole number in [1, 1e8]", o.runs));
   }
   if (o.steps < 1 || o.steps > 1'000'000'000) {
     throw InvalidOption(
-        fmt::format("steps = {} is invalid; allowed: a whole number in [1, 1e9]", o.steps));
+        fmt::format("ExperimentOptions.steps = {}: allowed: a whole number in [1, 1e9]", o.steps));
   }
   if (o.threads < 1 || o.threads > 256) {
-    throw InvalidOption(
-        fmt::format("threads = {} is invalid; allowed: a whole number in [1, 256]", o.threads));
+    throw InvalidOption(fmt::format(
+        "ExperimentOptions.threads = {}: allowed: a whole number in [1, 256]", o.threads));
   }
   for (std::size_t i = 0; i < o.record_steps.size(); ++i) {
     const int s = o.record_steps[i];
     const int previous = i == 0 ? 0 : o.record_steps[i - 1];
     if (s <= previous || s > o.steps) {
-      throw InvalidOption(fmt::format(
-          "record_steps[{}] = {} is invalid; allowed: strictly increasing steps in [1, steps = {}]",
-          i, s, o.steps));
+      throw InvalidOption(
+          fmt::format("ExperimentOptions.record_steps[{}] = {}: allowed: strictly increasing steps "
+                      "in [1, steps = {}]",
+                      i, s, o.steps));
     }
   }
 }

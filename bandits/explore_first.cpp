@@ -10,11 +10,12 @@ namespace rl::bandits {
 
 ExploreFirst::ExploreFirst(int arms, ExploreFirstOptions options) : options_(options) {
   if (arms < 1) {
-    throw InvalidOption(fmt::format("arms = {} is invalid; allowed: a whole number >= 1", arms));
+    throw InvalidOption(fmt::format("ExploreFirst.arms = {}: allowed: a whole number >= 1", arms));
   }
   if (options_.pulls_per_arm < 1) {
-    throw InvalidOption(fmt::format("pulls_per_arm = {} is invalid; allowed: a whole number >= 1",
-                                    options_.pulls_per_arm));
+    throw InvalidOption(
+        fmt::format("ExploreFirstOptions.pulls_per_arm = {}: allowed: a whole number >= 1",
+                    options_.pulls_per_arm));
   }
   q_.assign(static_cast<std::size_t>(arms), 0.0);
   n_.assign(static_cast<std::size_t>(arms), 0);
@@ -26,7 +27,7 @@ int ExploreFirst::select(Rng& rng) {
   return committed_;
 }
 
-Update ExploreFirst::update(int arm, double reward) {
+ArmUpdate ExploreFirst::update(int arm, double reward) {
   check_arm(arm, arms(), "ExploreFirst");
   ++t_;
   ++n_[arm];

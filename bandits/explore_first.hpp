@@ -26,7 +26,7 @@ class ExploreFirst {
 
   // Not const: the first call after the exploration phase picks the arm to commit to.
   int select(Rng& rng);
-  Update update(int arm, double reward);  // sample average, eq. 2.4
+  ArmUpdate update(int arm, double reward);  // sample average, eq. 2.4
   void reset();
   std::string name() const;  // "explore-first N=10"
 

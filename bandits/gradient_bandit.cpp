@@ -12,11 +12,12 @@ namespace rl::bandits {
 
 GradientBandit::GradientBandit(int arms, GradientBanditOptions options) : options_(options) {
   if (arms < 1) {
-    throw InvalidOption(fmt::format("arms = {} is invalid; allowed: a whole number >= 1", arms));
+    throw InvalidOption(
+        fmt::format("GradientBandit.arms = {}: allowed: a whole number >= 1", arms));
   }
   if (!(options_.alpha > 0.0) || !std::isfinite(options_.alpha)) {
-    throw InvalidOption(
-        fmt::format("alpha = {} is invalid; allowed: a finite step size > 0", options_.alpha));
+    throw InvalidOption(fmt::format(
+        "GradientBanditOptions.alpha = {}: allowed: a finite step size > 0", options_.alpha));
   }
   h_.assign(static_cast<std::size_t>(arms), 0.0);
   pi_.assign(static_cast<std::size_t>(arms), 1.0 / arms);
@@ -33,7 +34,7 @@ int GradientBandit::select(Rng& rng) const {
   return arms() - 1;
 }
 
-Update GradientBandit::update(int arm, double reward) {
+ArmUpdate GradientBandit::update(int arm, double reward) {
   check_arm(arm, arms(), "GradientBandit");
   ++t_;
   double baseline = 0.0;

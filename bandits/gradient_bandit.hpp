@@ -28,7 +28,7 @@ class GradientBandit {
 
   int select(Rng& rng) const;  // a sample from π
   // Eq. 2.12; returns the pulled arm's preference before/after and the baseline used.
-  Update update(int arm, double reward);
+  ArmUpdate update(int arm, double reward);
   void reset();
   std::string name() const;  // "gradient alpha=0.1" or "gradient alpha=0.1 no baseline"
 

@@ -12,19 +12,19 @@ namespace rl::bandits {
 
 Softmax::Softmax(int arms, SoftmaxOptions options) : options_(options) {
   if (arms < 1) {
-    throw InvalidOption(fmt::format("arms = {} is invalid; allowed: a whole number >= 1", arms));
+    throw InvalidOption(fmt::format("Softmax.arms = {}: allowed: a whole number >= 1", arms));
   }
   if (!(options_.temperature > 0.0) || !std::isfinite(options_.temperature)) {
-    throw InvalidOption(fmt::format("temperature = {} is invalid; allowed: a finite number > 0",
+    throw InvalidOption(fmt::format("SoftmaxOptions.temperature = {}: allowed: a finite number > 0",
                                     options_.temperature));
   }
   if (!(options_.alpha >= 0.0 && options_.alpha <= 1.0)) {
-    throw InvalidOption(
-        fmt::format("alpha = {} is invalid; allowed: 0 (sample averages) or a step size in (0, 1]",
-                    options_.alpha));
+    throw InvalidOption(fmt::format(
+        "SoftmaxOptions.alpha = {}: allowed: 0 (sample averages) or a step size in (0, 1]",
+        options_.alpha));
   }
   if (!std::isfinite(options_.initial_value)) {
-    throw InvalidOption(fmt::format("initial_value = {} is invalid; allowed: a finite number",
+    throw InvalidOption(fmt::format("SoftmaxOptions.initial_value = {}: allowed: a finite number",
                                     options_.initial_value));
   }
   q_.assign(static_cast<std::size_t>(arms), options_.initial_value);
@@ -42,7 +42,7 @@ int Softmax::select(Rng& rng) const {
   return arms() - 1;
 }
 
-Update Softmax::update(int arm, double reward) {
+ArmUpdate Softmax::update(int arm, double reward) {
   check_arm(arm, arms(), "Softmax");
   ++t_;
   ++n_[arm];

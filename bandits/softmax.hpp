@@ -24,7 +24,7 @@ class Softmax {
   Softmax(int arms, SoftmaxOptions options = {});  // validates
 
   int select(Rng& rng) const;  // a sample from π
-  Update update(int arm, double reward);
+  ArmUpdate update(int arm, double reward);
   void reset();
   std::string name() const;  // "softmax tau=0.1"
 

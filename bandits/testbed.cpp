@@ -17,8 +17,7 @@ namespace {
 
 void check_non_negative(const char* name, double value) {
   if (!(value >= 0.0) || !std::isfinite(value)) {
-    throw InvalidOption(
-        fmt::format("{} = {} is invalid; allowed: a finite number >= 0", name, value));
+    throw InvalidOption(fmt::format("{} = {}: allowed: a finite number >= 0", name, value));
   }
 }
 
@@ -26,13 +25,11 @@ void check_means(ArmKind kind, const std::vector<double>& means, const char* nam
   for (std::size_t a = 0; a < means.size(); ++a) {
     const double m = means[a];
     if (!std::isfinite(m)) {
-      throw InvalidOption(
-          fmt::format("{}[{}] = {} is invalid; allowed: a finite number", name, a, m));
+      throw InvalidOption(fmt::format("{}[{}] = {}: allowed: a finite number", name, a, m));
     }
     if (kind == ArmKind::Bernoulli && (m < 0.0 || m > 1.0)) {
       throw InvalidOption(fmt::format(
-          "{}[{}] = {} is invalid for a Bernoulli arm; allowed: a probability in [0, 1]", name, a,
-          m));
+          "{}[{}] = {} for a Bernoulli arm: allowed: a probability in [0, 1]", name, a, m));
     }
   }
 }
@@ -43,8 +40,8 @@ Testbed::Testbed(ArmKind kind, std::vector<double> means, double reward_sd, doub
     : kind_(kind), means_(std::move(means)), reward_sd_(reward_sd), walk_sd_(walk_sd) {
   if (means_.empty()) throw InvalidOption("a testbed needs at least one arm; got 0 means");
   check_means(kind_, means_, "means");
-  check_non_negative("reward_sd", reward_sd_);
-  check_non_negative("walk_sd", walk_sd_);
+  check_non_negative("TestbedOptions.reward_sd", reward_sd_);
+  check_non_negative("TestbedOptions.walk_sd", walk_sd_);
   find_best();
 }
 
@@ -69,23 +66,23 @@ void Testbed::find_best() {
 
 void validate(const TestbedOptions& options) {
   if (options.arms < 1 || options.arms > 100000) {
-    throw InvalidOption(
-        fmt::format("arms = {} is invalid; allowed: a whole number in [1, 100000]", options.arms));
+    throw InvalidOption(fmt::format(
+        "TestbedOptions.arms = {}: allowed: a whole number in [1, 100000]", options.arms));
   }
   if (!std::isfinite(options.mean_offset)) {
-    throw InvalidOption(
-        fmt::format("mean_offset = {} is invalid; allowed: a finite number", options.mean_offset));
+    throw InvalidOption(fmt::format("TestbedOptions.mean_offset = {}: allowed: a finite number",
+                                    options.mean_offset));
   }
-  check_non_negative("means_sd", options.means_sd);
-  check_non_negative("reward_sd", options.reward_sd);
-  check_non_negative("walk_sd", options.walk_sd);
+  check_non_negative("TestbedOptions.means_sd", options.means_sd);
+  check_non_negative("TestbedOptions.reward_sd", options.reward_sd);
+  check_non_negative("TestbedOptions.walk_sd", options.walk_sd);
   if (!options.fixed_means.empty()) {
     if (static_cast<int>(options.fixed_means.size()) != options.arms) {
-      throw InvalidOption(
-          fmt::format("fixed_means has {} values but arms = {}; allowed: one mean per arm",
-                      options.fixed_means.size(), options.arms));
+      throw InvalidOption(fmt::format(
+          "TestbedOptions.fixed_means = {} values: allowed: one mean per arm (arms = {})",
+          options.fixed_means.size(), options.arms));
     }
-    check_means(options.kind, options.fixed_means, "fixed_means");
+    check_means(options.kind, options.fixed_means, "TestbedOptions.fixed_means");
   }
 }
 

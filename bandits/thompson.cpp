@@ -14,14 +14,14 @@ namespace {
 
 void check_positive(const char* name, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InvalidOption(
-        fmt::format("{} = {} is invalid; allowed: a finite number > 0", name, value));
+    throw InvalidOption(fmt::format("{} = {}: allowed: a finite number > 0", name, value));
   }
 }
 
 void check_arms(int arms) {
   if (arms < 1) {
-    throw InvalidOption(fmt::format("arms = {} is invalid; allowed: a whole number >= 1", arms));
+    throw InvalidOption(
+        fmt::format("ThompsonSampling.arms = {}: allowed: a whole number >= 1", arms));
   }
 }
 
@@ -32,8 +32,8 @@ void check_arms(int arms) {
 
 BetaThompson::BetaThompson(int arms, BetaThompsonOptions options) : options_(options) {
   check_arms(arms);
-  check_positive("prior_alpha", options_.prior_alpha);
-  check_positive("prior_beta", options_.prior_beta);
+  check_positive("BetaThompsonOptions.prior_alpha", options_.prior_alpha);
+  check_positive("BetaThompsonOptions.prior_beta", options_.prior_beta);
   alpha_.resize(static_cast<std::size_t>(arms));
   beta_.resize(static_cast<std::size_t>(arms));
   mean_.resize(static_cast<std::size_t>(arms));
@@ -46,7 +46,7 @@ int BetaThompson::select(Rng& rng) const {
   return best.arm();
 }
 
-Update BetaThompson::update(int arm, double reward) {
+ArmUpdate BetaThompson::update(int arm, double reward) {
   check_arm(arm, arms(), "BetaThompson");
   if (!(reward >= 0.0 && reward <= 1.0)) {
     throw std::invalid_argument(fmt::format(
@@ -86,11 +86,11 @@ std::string BetaThompson::name() const {
 GaussianThompson::GaussianThompson(int arms, GaussianThompsonOptions options) : options_(options) {
   check_arms(arms);
   if (!std::isfinite(options_.prior_mean)) {
-    throw InvalidOption(
-        fmt::format("prior_mean = {} is invalid; allowed: a finite number", options_.prior_mean));
+    throw InvalidOption(fmt::format(
+        "GaussianThompsonOptions.prior_mean = {}: allowed: a finite number", options_.prior_mean));
   }
-  check_positive("prior_sd", options_.prior_sd);
-  check_positive("noise_sd", options_.noise_sd);
+  check_positive("GaussianThompsonOptions.prior_sd", options_.prior_sd);
+  check_positive("GaussianThompsonOptions.noise_sd", options_.noise_sd);
   mean_.resize(static_cast<std::size_t>(arms));
   precision_.resize(static_cast<std::size_t>(arms));
   sd_.resize(static_cast<std::size_t>(arms));
@@ -103,7 +103,7 @@ int GaussianThompson::select(Rng& rng) const {
   return best.arm();
 }
 
-Update GaussianThompson::update(int arm, double reward) {
+ArmUpdate GaussianThompson::update(int arm, double reward) {
   check_arm(arm, arms(), "GaussianThompson");
   ++t_;
   const double noise_precision = 1.0 / (options_.noise_sd * options_.noise_sd);

@@ -29,7 +29,7 @@ class BetaThompson {
 
   int select(Rng& rng) const;
   // Throws std::invalid_argument for a reward outside [0, 1].
-  Update update(int arm, double reward);
+  ArmUpdate update(int arm, double reward);
   void reset();
   std::string name() const;  // "Thompson Beta(1,1)"
   // Beta-Bernoulli: rewards must be 0 or 1 (run_experiment checks the testbed's arms).
@@ -61,7 +61,7 @@ class GaussianThompson {
   GaussianThompson(int arms, GaussianThompsonOptions options = {});  // validates
 
   int select(Rng& rng) const;
-  Update update(int arm, double reward);
+  ArmUpdate update(int arm, double reward);
   void reset();
   std::string name() const;  // "Thompson Gaussian"
 

@@ -10,11 +10,11 @@ namespace rl::bandits {
 
 Ucb::Ucb(int arms, UcbOptions options) : options_(options) {
   if (arms < 1) {
-    throw InvalidOption(fmt::format("arms = {} is invalid; allowed: a whole number >= 1", arms));
+    throw InvalidOption(fmt::format("Ucb.arms = {}: allowed: a whole number >= 1", arms));
   }
   if (!(options_.c >= 0.0) || !std::isfinite(options_.c)) {
     throw InvalidOption(
-        fmt::format("c = {} is invalid; allowed: a finite number >= 0", options_.c));
+        fmt::format("UcbOptions.c = {}: allowed: a finite number >= 0", options_.c));
   }
   q_.assign(static_cast<std::size_t>(arms), 0.0);
   n_.assign(static_cast<std::size_t>(arms), 0);
@@ -28,7 +28,7 @@ int Ucb::select(Rng& rng) const {
   return best.arm();
 }
 
-Update Ucb::update(int arm, double reward) {
+ArmUpdate Ucb::update(int arm, double reward) {
   check_arm(arm, arms(), "Ucb");
   ++t_;
   ++n_[arm];

@@ -26,7 +26,7 @@ class Ucb {
   static Ucb ucb1(int arms) { return Ucb(arms, {.c = std::sqrt(2.0)}); }
 
   int select(Rng& rng) const;
-  Update update(int arm, double reward);  // sample average, eq. 2.4
+  ArmUpdate update(int arm, double reward);  // sample average, eq. 2.4
   void reset();
   std::string name() const;  // "UCB1" or "UCB c=2"
 

@@ -53,7 +53,7 @@ void register_agents() {
   register_agent("eps-greedy", EpsilonGreedy(kArms, {.epsilon = 0.1}));
   register_agent("eps-greedy-alpha", EpsilonGreedy(kArms, {.epsilon = 0.1, .alpha = 0.1}));
   register_agent("eps-greedy-course-notes",
-                 EpsilonGreedy(kArms, {.epsilon = 1.0, .schedule = EpsilonSchedule::CourseNotes}));
+                 EpsilonGreedy(kArms, {.epsilon = 1.0, .schedule = EpsilonDecay::CourseNotes}));
   register_agent("optimistic",
                  EpsilonGreedy(kArms, {.epsilon = 0.0, .alpha = 0.1, .initial_value = 5.0}));
   register_agent("explore-first", ExploreFirst(kArms, {.pulls_per_arm = 10}));

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace rl {
 
@@ -17,6 +18,15 @@ class InvalidOption : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
+
+// The one shape of an option error, "<field> = <value>: allowed: <what is allowed>":
+//   throw_invalid_option("QLearningOptions.gamma", "1.5", "[0, 1]");
+//   → QLearningOptions.gamma = 1.5: allowed: [0, 1]
+[[noreturn]] inline void throw_invalid_option(std::string_view field, std::string_view value,
+                                              std::string_view allowed) {
+  throw InvalidOption(std::string(field) + " = " + std::string(value) +
+                      ": allowed: " + std::string(allowed));
+}
 
 // A malformed text input (a gridworld map). The message starts with "file:line:column: ".
 class ParseError : public std::runtime_error {

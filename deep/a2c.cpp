@@ -8,8 +8,8 @@
 #include <limits>
 #include <string>
 
-#include "deep/option_check.hpp"
 #include "core/errors.hpp"
+#include "deep/option_check.hpp"
 
 namespace rl::deep {
 namespace {
@@ -23,7 +23,7 @@ const A2cOptions& checked(const A2cOptions& o) {
   check.unit("gae_lambda", o.gae_lambda);
   check.positive("learning_rate", o.learning_rate);
   if (!(o.rmsprop_decay >= 0.0 && o.rmsprop_decay < 1.0)) {
-    check.fail(fmt::format("rmsprop_decay must be in [0, 1), got {}", o.rmsprop_decay));
+    check.fail("rmsprop_decay", fmt::format("{}", o.rmsprop_decay), "[0, 1)");
   }
   check.positive("optimizer_epsilon", o.optimizer_epsilon);
   check.non_negative("value_coefficient", o.value_coefficient);
@@ -31,10 +31,10 @@ const A2cOptions& checked(const A2cOptions& o) {
   check.non_negative("max_grad_norm (0: no clipping)", o.max_grad_norm);
   check.positive("value_learning_rate", o.value_learning_rate);
   if (!(o.initial_log_std >= -20.0 && o.initial_log_std <= 2.0)) {
-    check.fail(fmt::format("initial_log_std must be in [-20, 2], got {}", o.initial_log_std));
+    check.fail("initial_log_std", fmt::format("{}", o.initial_log_std), "[-20, 2]");
   }
   if (!(o.policy_output_scale > 0.0 && o.policy_output_scale <= 1.0)) {
-    check.fail(fmt::format("policy_output_scale must be in (0, 1], got {}", o.policy_output_scale));
+    check.fail("policy_output_scale", fmt::format("{}", o.policy_output_scale), "(0, 1]");
   }
   return o;
 }

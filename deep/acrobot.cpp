@@ -4,10 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "deep/control_environments.hpp"
-#include "deep/control_render.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/control_environments.hpp"
+#include "deep/control_render.hpp"
 
 namespace rl::deep {
 
@@ -18,7 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 void require_positive(double value, const char* option) {
   if (!std::isfinite(value) || value <= 0.0) {
     throw InvalidOption(std::string("AcrobotOptions.") + option + " = " + std::to_string(value) +
-                        ": must be finite and > 0");
+                        ": allowed: a finite number > 0");
   }
 }
 
@@ -46,15 +46,15 @@ Acrobot::Acrobot(AcrobotOptions o) : options_(o) {
   require_positive(o.max_vel_2, "max_vel_2");
   if (!(o.torque_noise_max >= 0.0 && std::isfinite(o.torque_noise_max))) {
     throw InvalidOption("AcrobotOptions.torque_noise_max = " + std::to_string(o.torque_noise_max) +
-                        ": must be finite and >= 0");
+                        ": allowed: a finite number >= 0");
   }
   if (!(o.reset_bound >= 0.0 && o.reset_bound <= kPi)) {
     throw InvalidOption("AcrobotOptions.reset_bound = " + std::to_string(o.reset_bound) +
-                        ": must be in [0, pi]");
+                        ": allowed: [0, pi]");
   }
   if (o.time_limit < 1) {
     throw InvalidOption("AcrobotOptions.time_limit = " + std::to_string(o.time_limit) +
-                        ": must be >= 1");
+                        ": allowed: a whole number >= 1");
   }
 }
 

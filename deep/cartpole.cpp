@@ -5,10 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
-#include "deep/control_environments.hpp"
-#include "deep/control_render.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/control_environments.hpp"
+#include "deep/control_render.hpp"
 
 namespace rl::deep {
 
@@ -17,7 +17,7 @@ namespace {
 void require_positive(double value, const char* option) {
   if (!std::isfinite(value) || value <= 0.0) {
     throw InvalidOption(std::string("CartPoleOptions.") + option + " = " + std::to_string(value) +
-                        ": must be finite and > 0");
+                        ": allowed: a finite number > 0");
   }
 }
 
@@ -33,15 +33,15 @@ CartPole::CartPole(CartPoleOptions options) : options_(options) {
   require_positive(options_.x_threshold, "x_threshold");
   if (!(options_.theta_threshold > 0.0 && options_.theta_threshold < 3.14159265358979323846)) {
     throw InvalidOption("CartPoleOptions.theta_threshold = " +
-                        std::to_string(options_.theta_threshold) + ": must be in (0, pi) radians");
+                        std::to_string(options_.theta_threshold) + ": allowed: (0, pi) radians");
   }
   if (!(options_.reset_bound >= 0.0 && options_.reset_bound <= 1.0)) {
     throw InvalidOption("CartPoleOptions.reset_bound = " + std::to_string(options_.reset_bound) +
-                        ": must be in [0, 1]");
+                        ": allowed: [0, 1]");
   }
   if (options_.time_limit < 1) {
     throw InvalidOption("CartPoleOptions.time_limit = " + std::to_string(options_.time_limit) +
-                        ": must be >= 1");
+                        ": allowed: a whole number >= 1");
   }
 }
 

@@ -21,11 +21,11 @@ GradientCheckResult check_gradients(Mlp& net, const Eigen::MatrixXd& input, cons
                                     const GradientCheckOptions& options) {
   if (!(options.step > 0.0)) {
     throw InvalidOption(
-        fmt::format("GradientCheckOptions::step = {}; allowed (0, ∞)", options.step));
+        fmt::format("GradientCheckOptions.step = {}: allowed: a finite number > 0", options.step));
   }
   if (!(options.floor > 0.0)) {
-    throw InvalidOption(
-        fmt::format("GradientCheckOptions::floor = {}; allowed (0, ∞)", options.floor));
+    throw InvalidOption(fmt::format("GradientCheckOptions.floor = {}: allowed: a finite number > 0",
+                                    options.floor));
   }
   Eigen::MatrixXd out_grad;
   // The analytic gradients.

@@ -66,22 +66,23 @@ std::string shape(const std::vector<int>& sizes, const std::vector<Activation>& 
 std::vector<Activation> resolve_activations(const MlpOptions& o) {
   if (o.layer_sizes.size() < 2) {
     throw InvalidOption(
-        fmt::format("MlpOptions::layer_sizes has {} entries; it needs at least 2 "
+        fmt::format("MlpOptions.layer_sizes = {} entries: allowed: at least 2 "
                     "({{inputs, ..., outputs}})",
                     o.layer_sizes.size()));
   }
   for (size_t i = 0; i < o.layer_sizes.size(); ++i) {
     if (o.layer_sizes[i] < 1) {
       throw InvalidOption(
-          fmt::format("MlpOptions::layer_sizes[{}] = {}; sizes must be ≥ 1", i, o.layer_sizes[i]));
+          fmt::format("MlpOptions.layer_sizes[{}] = {}: allowed: ≥ 1", i, o.layer_sizes[i]));
     }
   }
   const size_t layers = o.layer_sizes.size() - 1;
   if (!o.activations.empty()) {
     if (o.activations.size() != layers) {
-      throw InvalidOption(fmt::format(
-          "MlpOptions::activations has {} entries; {} layer sizes need {} (one per dense layer)",
-          o.activations.size(), o.layer_sizes.size(), layers));
+      throw InvalidOption(
+          fmt::format("MlpOptions.activations = {} entries: allowed: {} (one per dense layer of "
+                      "{} layer sizes)",
+                      o.activations.size(), layers, o.layer_sizes.size()));
     }
     return o.activations;
   }

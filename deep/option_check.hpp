@@ -1,5 +1,5 @@
-// Option validation with one message shape for every learner:
-//   "<who>: <name> must be <rule>, got <value>"   (rl::InvalidOption)
+// Option validation with the toolkit's one message shape (core/errors.hpp):
+//   "<who>.<name> = <value>: allowed: <rule>"   (rl::InvalidOption)
 //
 //   const OptionCheck check("PpoOptions");
 //   check.unit("gamma", o.gamma);
@@ -12,11 +12,13 @@
 
 namespace rl::deep {
 
-// Validation messages: "<who>: <name> must be <rule>, got <value>" (rl::InvalidOption).
+// Validation messages: "<who>.<name> = <value>: allowed: <rule>" (rl::InvalidOption).
 class OptionCheck {
  public:
   explicit OptionCheck(std::string who) : who_(std::move(who)) {}
-  [[noreturn]] void fail(const std::string& what) const;
+  [[noreturn]] void fail(const std::string& what) const;  // "<who>.<what>"
+  [[noreturn]] void fail(const char* name, const std::string& value,
+                         const std::string& allowed) const;
   void positive(const char* name, double v) const;      // finite, > 0
   void non_negative(const char* name, double v) const;  // finite, ≥ 0
   void unit(const char* name, double v) const;          // in [0, 1]

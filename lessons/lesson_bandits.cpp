@@ -189,7 +189,7 @@ void trace_updates(const Context& c) {
   for (int t = 1; t <= 12; ++t) {
     const int arm = agent.select(agent_rng);
     const double reward = bed.pull(arm, reward_rng);
-    const Update u = agent.update(arm, reward);
+    const ArmUpdate u = agent.update(arm, reward);
     c.line(
         fmt::format("    t={:<3} A={:<2} R={:>6.3f}   Q({}) {:>6.3f} → {:>6.3f}   "
                     "= Q + (1/{}) (R − Q){}",
@@ -443,7 +443,7 @@ void regret_section(const Context& c) {
   agents.push_back(EpsilonGreedy(k, {.epsilon = 0.1}));
   labels.push_back("ε = 0.1");
   theory.push_back("T");
-  agents.push_back(EpsilonGreedy(k, {.epsilon = 1.0, .schedule = EpsilonSchedule::CourseNotes}));
+  agents.push_back(EpsilonGreedy(k, {.epsilon = 1.0, .schedule = EpsilonDecay::CourseNotes}));
   labels.push_back("ε_t = (K ln t / t)^(1/3)");
   theory.push_back("O(T^(2/3) (K ln T)^(1/3))");
   agents.push_back(Ucb::ucb1(k));

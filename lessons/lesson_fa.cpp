@@ -32,8 +32,8 @@
 #include "lessons/text/grid.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
-#include "mdp/errors.hpp"
-#include "mdp/rng.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "mdp/worker_team.hpp"
 
 namespace rl::lessons {

@@ -47,7 +47,7 @@ class AlphaBeta {
   // Validates the options (InvalidOption names the one at fault).
   AlphaBeta(const G& game, AlphaBetaOptions options = {}, Eval eval = {})
       : game_(game), options_(options), eval_(std::move(eval)), pv_(game.max_game_length() + 1) {
-    detail::search_depth(options.depth, "AlphaBetaOptions::depth");
+    detail::search_depth(options.depth, "AlphaBetaOptions.depth");
     if (options.transposition_table) {
       tt_ = std::make_unique<TranspositionTable>(options.tt_log2_size);
     }

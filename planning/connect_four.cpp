@@ -15,14 +15,12 @@ ConnectFour::ConnectFour(ConnectFourOptions options)
       height_(options.rows + 1),
       cells_(options.rows * options.cols) {
   if (rows_ < 4 || rows_ > 15) {
-    throw InvalidOption(
-        fmt::format("ConnectFourOptions::rows = {}: allowed 4 .. 15 (and (rows + 1) "
-                    "* cols <= 64)",
-                    rows_));
+    throw InvalidOption(fmt::format(
+        "ConnectFourOptions.rows = {}: allowed: 4 to 15 (and (rows + 1) * cols <= 64)", rows_));
   }
   if (cols_ < 4 || (rows_ + 1) * cols_ > 64) {
     throw InvalidOption(
-        fmt::format("ConnectFourOptions::cols = {} with rows = {}: allowed cols >= 4 "
+        fmt::format("ConnectFourOptions.cols = {} with rows = {}: allowed: cols >= 4 "
                     "and (rows + 1) * cols <= 64 (bitboards of 64 bits)",
                     cols_, rows_));
   }

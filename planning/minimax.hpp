@@ -122,7 +122,7 @@ class MinimaxSearch {
 template <Game G, class Eval = ZeroEvaluation>
 requires LeafEvaluation<Eval, G> SearchResult minimax(const G& game, const typename G::State& root,
                                                       MinimaxOptions options = {}, Eval eval = {}) {
-  const int depth = detail::search_depth(options.depth, "MinimaxOptions::depth");
+  const int depth = detail::search_depth(options.depth, "MinimaxOptions.depth");
   // Beyond the longest game the depth limit never bites.
   const int plies = depth < 0 ? game.max_game_length() + 1 : depth;
   detail::MinimaxSearch<G, Eval> search(game, eval);

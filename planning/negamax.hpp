@@ -83,7 +83,7 @@ class NegamaxSearch {
 template <Game G, class Eval = ZeroEvaluation>
 requires LeafEvaluation<Eval, G> SearchResult negamax(const G& game, const typename G::State& root,
                                                       NegamaxOptions options = {}, Eval eval = {}) {
-  const int depth = detail::search_depth(options.depth, "NegamaxOptions::depth");
+  const int depth = detail::search_depth(options.depth, "NegamaxOptions.depth");
   const int plies = depth < 0 ? game.max_game_length() + 1 : depth;
   detail::NegamaxSearch<G, Eval> search(game, eval);
   SearchResult result;

@@ -12,12 +12,12 @@ namespace rl::planning {
 Nim::Nim(NimOptions options) : initial_(std::move(options.heaps)) {
   if (initial_.empty() || static_cast<int>(initial_.size()) > kMaxHeaps) {
     throw InvalidOption(
-        fmt::format("NimOptions::heaps has {} heaps: allowed 1 .. {}", initial_.size(), kMaxHeaps));
+        fmt::format("NimOptions.heaps = {} heaps: allowed: 1 to {}", initial_.size(), kMaxHeaps));
   }
   for (std::size_t i = 0; i < initial_.size(); ++i) {
     if (initial_[i] < 0 || initial_[i] > kMaxHeapSize) {
       throw InvalidOption(
-          fmt::format("NimOptions::heaps[{}] = {}: allowed 0 .. {}", i, initial_[i], kMaxHeapSize));
+          fmt::format("NimOptions.heaps[{}] = {}: allowed: 0 to {}", i, initial_[i], kMaxHeapSize));
     }
     max_heap_ = std::max(max_heap_, initial_[i]);
     total_ += initial_[i];

@@ -71,11 +71,11 @@ Update dyna_q_backup(ActionValues& q, const LegalActions& legal, State s, Action
 void validate_dyna_options(std::string_view prefix, double alpha, double gamma,
                            const EpsilonSchedule& epsilon, int planning_steps, double initial_q) {
   const std::string p(prefix);
-  require_range_open_low(p + "::alpha", alpha, 0.0, 1.0);
-  require_range(p + "::gamma", gamma, 0.0, 1.0);
-  epsilon.validate(p + "::epsilon");
-  require_at_least(p + "::planning_steps", planning_steps, 0);
-  require_finite(p + "::initial_q", initial_q);
+  require_range_open_low(p + ".alpha", alpha, 0.0, 1.0);
+  require_range(p + ".gamma", gamma, 0.0, 1.0);
+  epsilon.validate(p + ".epsilon");
+  require_at_least(p + ".planning_steps", planning_steps, 0);
+  require_finite(p + ".initial_q", initial_q);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -9,7 +9,7 @@ namespace {
 const DynaQPlusOptions& checked(const DynaQPlusOptions& o) {
   validate_dyna_options("DynaQPlusOptions", o.alpha, o.gamma, o.epsilon, o.planning_steps,
                         o.initial_q);
-  require_range("DynaQPlusOptions::kappa", o.kappa, 0.0, 1e6);
+  require_range("DynaQPlusOptions.kappa", o.kappa, 0.0, 1e6);
   return o;
 }
 }  // namespace

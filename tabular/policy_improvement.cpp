@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "mdp/errors.hpp"
+#include "core/errors.hpp"
 #include "tabular/dp_checks.hpp"
 
 namespace rl::tabular {
@@ -101,8 +101,8 @@ int count_changed_states(const FiniteMdp& mdp, const TabularPolicy& old_policy,
   return changed;
 }
 
-bool is_greedy_for(const FiniteMdp& mdp, const TabularPolicy& policy, const Values& v,
-                   double gamma, double tie_tolerance) {
+bool is_greedy_for(const FiniteMdp& mdp, const TabularPolicy& policy, const Values& v, double gamma,
+                   double tie_tolerance) {
   detail::check_gamma("is_greedy_for", gamma);
   detail::check_tie_tolerance("is_greedy_for", tie_tolerance);
   check_sizes("is_greedy_for: policy", mdp, policy.num_states(), policy.num_actions());

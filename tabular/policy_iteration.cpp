@@ -82,11 +82,11 @@ PolicyIterationResult policy_iteration(const FiniteMdp& mdp, const PolicyIterati
   validate(options);
   initial.validate(mdp);
   EvaluationOptions evaluation{.gamma = options.gamma,
-                                     .theta = options.theta,
-                                     .max_sweeps = options.max_sweeps,
-                                     .mode = options.mode,
-                                     .order = options.order,
-                                     .threads = 1};
+                               .theta = options.theta,
+                               .max_sweeps = options.max_sweeps,
+                               .mode = options.mode,
+                               .order = options.order,
+                               .threads = 1};
 
   PolicyIterationResult result;
   TabularPolicy policy = initial;
@@ -149,8 +149,7 @@ PolicyIterationResult policy_iteration(const FiniteMdp& mdp, const PolicyIterati
       result.converged = true;
       break;
     }
-    if (options.evaluation != EvaluationMethod::Exact &&
-        total_sweeps >= options.max_total_sweeps) {
+    if (options.evaluation != EvaluationMethod::Exact && total_sweeps >= options.max_total_sweeps) {
       break;  // no sweeps left to evaluate the improved policy: not converged
     }
     policy = greedy.policy;

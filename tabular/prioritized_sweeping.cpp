@@ -95,11 +95,11 @@ const PrioritizedSweepingOptions& checked(const PrioritizedSweepingOptions& o) {
                         o.initial_q);
   if (o.planning_steps < 1) {
     throw InvalidOption(fmt::format(
-        "PrioritizedSweepingOptions::planning_steps = {}: prioritized sweeping changes Q only in "
+        "PrioritizedSweepingOptions.planning_steps = {}: prioritized sweeping changes Q only in "
         "planning, so at least 1 is needed; allowed: >= 1",
         o.planning_steps));
   }
-  require_range("PrioritizedSweepingOptions::theta", o.theta, 0.0, 1e300);
+  require_range("PrioritizedSweepingOptions.theta", o.theta, 0.0, 1e300);
   return o;
 }
 }  // namespace

@@ -104,8 +104,8 @@ void EpsilonSchedule::validate(std::string_view option) const {
       require_range(fmt::format("{} (linear start)", option), start_, 0.0, 1.0);
       require_range(fmt::format("{} (linear end)", option), end_, 0.0, 1.0);
       if (!(param_ >= 1.0)) {
-        throw InvalidOption(fmt::format("{} (linear episodes) = {:g} is out of range: allowed >= 1",
-                                        option, param_));
+        throw_invalid_option(fmt::format("{} (linear episodes)", option),
+                             fmt::format("{:g}", param_), ">= 1");
       }
       return;
     case Kind::Exponential:
@@ -116,8 +116,8 @@ void EpsilonSchedule::validate(std::string_view option) const {
     case Kind::Polynomial:
       require_range(fmt::format("{} (polynomial start)", option), start_, 0.0, 1.0);
       if (!(param_ > 0.0) || !std::isfinite(param_)) {
-        throw InvalidOption(fmt::format(
-            "{} (polynomial tau) = {:g} is out of range: allowed > 0 and finite", option, param_));
+        throw_invalid_option(fmt::format("{} (polynomial tau)", option),
+                             fmt::format("{:g}", param_), "a finite number > 0");
       }
       require_range_open_low(fmt::format("{} (polynomial power)", option), power_, 0.0, 1.0);
       return;
@@ -126,29 +126,25 @@ void EpsilonSchedule::validate(std::string_view option) const {
 
 void require_range(std::string_view option, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi)) {
-    throw InvalidOption(fmt::format("{} = {:g} is out of range: allowed {:g} <= {} <= {:g}", option,
-                                    value, lo, option, hi));
+    throw_invalid_option(option, fmt::format("{:g}", value), fmt::format("[{:g}, {:g}]", lo, hi));
   }
 }
 
 void require_range_open_low(std::string_view option, double value, double lo, double hi) {
   if (!(value > lo && value <= hi)) {
-    throw InvalidOption(fmt::format("{} = {:g} is out of range: allowed {:g} < {} <= {:g}", option,
-                                    value, lo, option, hi));
+    throw_invalid_option(option, fmt::format("{:g}", value), fmt::format("({:g}, {:g}]", lo, hi));
   }
 }
 
 void require_finite(std::string_view option, double value) {
   if (!std::isfinite(value)) {
-    throw InvalidOption(
-        fmt::format("{} = {:g} is not allowed: it must be a finite number", option, value));
+    throw_invalid_option(option, fmt::format("{:g}", value), "a finite number");
   }
 }
 
 void require_at_least(std::string_view option, int value, int lo) {
   if (value < lo) {
-    throw InvalidOption(
-        fmt::format("{} = {} is out of range: allowed {} >= {}", option, value, option, lo));
+    throw_invalid_option(option, std::to_string(value), fmt::format("a whole number >= {}", lo));
   }
 }
 

@@ -48,8 +48,9 @@ TEST(AgentSpec, BadItemsNameTheItemAndTheForms) {
     parse_agent("eps:1.5", 10, 100);
     FAIL();
   } catch (const InvalidOption& e) {
-    EXPECT_STREQ(e.what(),
-                 "agent 'eps:1.5': epsilon = 1.5 is invalid; allowed: a probability in [0, 1]");
+    EXPECT_STREQ(
+        e.what(),
+        "agent 'eps:1.5': EpsilonGreedyOptions.epsilon = 1.5: allowed: a probability in [0, 1]");
   }
   try {
     parse_agent("bogus:1", 10, 100);

@@ -17,7 +17,7 @@ class FixedArm {
  public:
   FixedArm(int arms, int arm) : estimates_(static_cast<std::size_t>(arms), 0.0), arm_(arm) {}
   int select(Rng&) const { return arm_; }
-  Update update(int arm, double reward) { return {.arm = arm, .reward = reward}; }
+  ArmUpdate update(int arm, double reward) { return {.arm = arm, .reward = reward}; }
   void reset() {}
   std::string name() const { return "always " + std::to_string(arm_); }
   const std::vector<double>& estimates() const { return estimates_; }
@@ -34,7 +34,7 @@ class Wrapped {
  public:
   explicit Wrapped(EpsilonGreedy inner) : inner_(std::move(inner)) {}
   int select(Rng& rng) { return inner_.select(rng); }
-  Update update(int arm, double reward) { return inner_.update(arm, reward); }
+  ArmUpdate update(int arm, double reward) { return inner_.update(arm, reward); }
   void reset() { inner_.reset(); }
   std::string name() const { return "wrapped " + inner_.name(); }
   const std::vector<double>& estimates() const { return inner_.estimates(); }
@@ -88,7 +88,7 @@ TEST(CustomAgent, TheAgentValueForwardsAndCopiesDeeply) {
   Agent a = Ucb(3, {.c = 1.0});
   Rng rng = make_rng(1, 0);
   EXPECT_EQ(a.arms(), 3);
-  const Update u = a.update(2, 1.5);
+  const ArmUpdate u = a.update(2, 1.5);
   EXPECT_EQ(u.arm, 2);
   EXPECT_DOUBLE_EQ(a.estimates()[2], 1.5);  // sample average of one reward
   Agent copy = a;

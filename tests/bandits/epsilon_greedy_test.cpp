@@ -15,7 +15,7 @@ namespace {
 TEST(EpsilonGreedy, SampleAverageByHand) {
   // Rewards 1, 3, 8 on one arm: averages 1, 2, 4 (eq. 2.1); step sizes 1, 1/2, 1/3 (eq. 2.3).
   EpsilonGreedy agent(3, {.epsilon = 0.1});
-  Update u = agent.update(2, 1.0);
+  ArmUpdate u = agent.update(2, 1.0);
   EXPECT_DOUBLE_EQ(u.old_estimate, 0.0);
   EXPECT_DOUBLE_EQ(u.new_estimate, 1.0);
   EXPECT_DOUBLE_EQ(u.step_size, 1.0);
@@ -94,16 +94,16 @@ TEST(EpsilonGreedy, GreedyBreaksInitialTiesUniformly) {
 
 TEST(EpsilonGreedy, SchedulesByHand) {
   EpsilonGreedy inverse(
-      10, {.epsilon = 0.5, .schedule = EpsilonSchedule::InverseTime, .decay_steps = 10});
+      10, {.epsilon = 0.5, .schedule = EpsilonDecay::InverseTime, .decay_steps = 10});
   EXPECT_DOUBLE_EQ(inverse.epsilon_at(5), 0.5);    // t ≤ τ: ε
   EXPECT_DOUBLE_EQ(inverse.epsilon_at(20), 0.25);  // ε τ / t
   EpsilonGreedy linear(10,
-                       {.epsilon = 0.4, .schedule = EpsilonSchedule::Linear, .decay_steps = 100});
+                       {.epsilon = 0.4, .schedule = EpsilonDecay::Linear, .decay_steps = 100});
   EXPECT_DOUBLE_EQ(linear.epsilon_at(1), 0.4);
   EXPECT_DOUBLE_EQ(linear.epsilon_at(51), 0.2);
   EXPECT_DOUBLE_EQ(linear.epsilon_at(101), 0.0);
   EXPECT_DOUBLE_EQ(linear.epsilon_at(5000), 0.0);
-  EpsilonGreedy notes(10, {.epsilon = 1.0, .schedule = EpsilonSchedule::CourseNotes});
+  EpsilonGreedy notes(10, {.epsilon = 1.0, .schedule = EpsilonDecay::CourseNotes});
   // (K ln t / t)^(1/3) with K = 10: t = 100 gives (10 · 4.60517 / 100)^(1/3) = 0.772233;
   // t = 2 gives (10 · 0.693 / 2)^(1/3) > 1, capped at 1; t = 1 gives ln 1 = 0.
   EXPECT_NEAR(notes.epsilon_at(100), 0.7722334, 1e-6);
@@ -137,7 +137,7 @@ TEST(EpsilonGreedy, NamesAndValidation) {
     EpsilonGreedy(10, {.epsilon = 1.5});
     FAIL();
   } catch (const InvalidOption& e) {
-    EXPECT_STREQ(e.what(), "epsilon = 1.5 is invalid; allowed: a probability in [0, 1]");
+    EXPECT_STREQ(e.what(), "EpsilonGreedyOptions.epsilon = 1.5: allowed: a probability in [0, 1]");
   }
   EpsilonGreedy agent(3, {});
   EXPECT_THROW(agent.update(3, 1.0), std::out_of_range);

@@ -22,7 +22,7 @@ TEST(GradientBandit, PreferencesFollowEquation2_12ByHand) {
   //       H1 =  0.1333333 + 0.2·0.3791525 =  0.2091638
   //       H2 = −0.0666667 − 0.2·(1 − 0.3104238) = −0.2045819
   GradientBandit agent(3, {.alpha = 0.1, .baseline = true});
-  Update u = agent.update(0, 1.0);
+  ArmUpdate u = agent.update(0, 1.0);
   EXPECT_DOUBLE_EQ(u.baseline, 1.0);
   EXPECT_EQ(agent.preferences(), (std::vector<double>{0.0, 0.0, 0.0}));
   u = agent.update(1, 3.0);
@@ -49,7 +49,7 @@ TEST(GradientBandit, PreferencesFollowEquation2_12ByHand) {
 TEST(GradientBandit, WithoutBaselineTheRewardItselfDrivesTheUpdate) {
   // R̄ = 0: A = 0, R = 1, α = 0.1: H0 = 0.1·(1 − 1/3) = 0.0666667, H1 = H2 = −0.1/3.
   GradientBandit agent(3, {.alpha = 0.1, .baseline = false});
-  const Update u = agent.update(0, 1.0);
+  const ArmUpdate u = agent.update(0, 1.0);
   EXPECT_DOUBLE_EQ(u.baseline, 0.0);
   EXPECT_NEAR(agent.preferences()[0], 0.0666667, 1e-7);
   EXPECT_NEAR(agent.preferences()[1], -0.0333333, 1e-7);

@@ -15,7 +15,7 @@ TEST(Softmax, BoltzmannProbabilitiesByHand) {
   // Q = (1, 0, 0), τ = 0.5: π(0) = e^2 / (e^2 + 2) = 0.7869860, π(1) = π(2) = 1/(e^2 + 2).
   Softmax agent(3, {.temperature = 0.5});
   for (double p : agent.probabilities()) EXPECT_DOUBLE_EQ(p, 1.0 / 3.0);
-  const Update u = agent.update(0, 1.0);
+  const ArmUpdate u = agent.update(0, 1.0);
   EXPECT_DOUBLE_EQ(u.new_estimate, 1.0);
   EXPECT_NEAR(agent.probabilities()[0], 0.7869860, 1e-7);
   EXPECT_NEAR(agent.probabilities()[1], 1.0 / (std::exp(2.0) + 2.0), 1e-12);

@@ -14,7 +14,7 @@ namespace {
 TEST(BetaThompson, PosteriorUpdateByHand) {
   // Beta(1, 1) prior; rewards 1, 1, 0 on arm 0 give Beta(3, 2), posterior mean 3/5.
   BetaThompson agent(2);
-  Update u = agent.update(0, 1.0);
+  ArmUpdate u = agent.update(0, 1.0);
   EXPECT_DOUBLE_EQ(u.old_estimate, 0.5);
   EXPECT_DOUBLE_EQ(u.new_estimate, 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(u.step_size, 1.0 / 3.0);  // 0.5 + (1 − 0.5)/3 = 2/3
@@ -52,7 +52,7 @@ TEST(GaussianThompson, PosteriorUpdateByHand) {
   // Prior N(1, 1), noise σ = 2: after r = 3 the precision is 1 + 1/4 = 1.25 and the mean
   // (1·1 + 3/4) / 1.25 = 1.4. After another r = 0: precision 1.5, mean (1 + 3/4 + 0)/1.5.
   GaussianThompson agent(2, {.prior_mean = 1.0, .prior_sd = 1.0, .noise_sd = 2.0});
-  Update u = agent.update(0, 3.0);
+  ArmUpdate u = agent.update(0, 3.0);
   EXPECT_DOUBLE_EQ(agent.precision()[0], 1.25);
   EXPECT_DOUBLE_EQ(u.new_estimate, 1.4);
   EXPECT_DOUBLE_EQ(u.step_size, 0.2);  // (1/σ²)/ρ = 0.25/1.25

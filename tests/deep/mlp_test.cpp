@@ -15,10 +15,10 @@
 #include <string>
 #include <utility>
 
-#include "deep/losses.hpp"
-#include "deep/optimizers.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/losses.hpp"
+#include "deep/optimizers.hpp"
 
 namespace rl::deep {
 namespace {
@@ -403,12 +403,15 @@ TEST(MlpOptions, InvalidOptionsThrow) {
     }
     return std::string("no error");
   };
-  EXPECT_THAT(message({.layer_sizes = {}}), HasSubstr("layer_sizes has 0 entries"));
+  EXPECT_THAT(message({.layer_sizes = {}}),
+              HasSubstr("MlpOptions.layer_sizes = 0 entries: allowed: at least 2"));
   EXPECT_THAT(message({.layer_sizes = {4}}), HasSubstr("at least 2"));
   EXPECT_THAT(message({.layer_sizes = {4, 0, 2}}), HasSubstr("layer_sizes[1] = 0"));
-  EXPECT_THAT(message({.layer_sizes = {4, -3, 2}}), HasSubstr("must be ≥ 1"));
-  EXPECT_THAT(message({.layer_sizes = {4, 8, 2}, .activations = {Activation::relu}}),
-              HasSubstr("activations has 1 entries"));
+  EXPECT_THAT(message({.layer_sizes = {4, -3, 2}}),
+              HasSubstr("MlpOptions.layer_sizes[1] = -3: allowed: ≥ 1"));
+  EXPECT_THAT(
+      message({.layer_sizes = {4, 8, 2}, .activations = {Activation::relu}}),
+      HasSubstr("MlpOptions.activations = 1 entries: allowed: 2 (one per dense layer of 3"));
   EXPECT_EQ(parse_activation("tanh"), Activation::tanh);
   EXPECT_THROW(parse_activation("sigmoid"), InvalidOption);
   EXPECT_EQ(to_string(Activation::relu), "relu");

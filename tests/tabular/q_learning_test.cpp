@@ -141,9 +141,7 @@ TEST(QLearning, RejectsBadOptions) {
     QLearning(2, 2, {.gamma = 1.5});
     FAIL();
   } catch (const InvalidOption& e) {
-    EXPECT_STREQ(e.what(),
-                 "QLearningOptions.gamma = 1.5 is out of range: allowed 0 <= "
-                 "QLearningOptions.gamma <= 1");
+    EXPECT_STREQ(e.what(), "QLearningOptions.gamma = 1.5: allowed: [0, 1]");
   }
 }
 

@@ -256,13 +256,12 @@ std::string message_of(F f) {
 
 TEST(OptionChecks, NameTheOptionTheValueAndTheRange) {
   EXPECT_EQ(message_of([] { require_range("X.gamma", 1.5, 0.0, 1.0); }),
-            "X.gamma = 1.5 is out of range: allowed 0 <= X.gamma <= 1");
-  EXPECT_EQ(message_of([] { require_step_size("X.alpha", 0.0); }),
-            "X.alpha = 0 is out of range: allowed 0 < X.alpha <= 1");
+            "X.gamma = 1.5: allowed: [0, 1]");
+  EXPECT_EQ(message_of([] { require_step_size("X.alpha", 0.0); }), "X.alpha = 0: allowed: (0, 1]");
   EXPECT_EQ(message_of([] { require_range("X.epsilon", std::nan(""), 0.0, 1.0); }),
-            "X.epsilon = nan is out of range: allowed 0 <= X.epsilon <= 1");
+            "X.epsilon = nan: allowed: [0, 1]");
   EXPECT_EQ(message_of([] { require_at_least("X.n", 0, 1); }),
-            "X.n = 0 is out of range: allowed X.n >= 1");
+            "X.n = 0: allowed: a whole number >= 1");
   EXPECT_NE(message_of([] {
               EpsilonSchedule::linear(1.0, 0.0, 0).validate("X.epsilon");
             }).find("X.epsilon (linear episodes) = 0"),

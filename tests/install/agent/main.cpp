@@ -28,7 +28,7 @@ class Ucb1Tuned {
     }
     return best.arm();
   }
-  rl::bandits::Update update(int arm, double reward) {
+  rl::bandits::ArmUpdate update(int arm, double reward) {
     ++t_;
     ++n_[arm];
     const double old = q_[arm];
