@@ -64,6 +64,15 @@ using rl::tabular::EpisodeStats;
 using rl::tabular::StepInfo;
 
 // Pictures side by side, a blank line between rows and after the last.
+// With --trace: one line per update of episode `episode`.
+rl::tabular::EpisodeObservers trace_lines(rl::cli::Output& out,
+                                          const rl::tabular::TraceLabels& labels, int episode) {
+  return {.on_step = [&out, &labels, episode](const StepInfo& i) {
+    out.line(fmt::format("  ep {:>3} t {:>4}  {}", episode + 1, i.step,
+                         rl::tabular::format_update(i.update, labels)));
+  }};
+}
+
 void print_pictures(rl::cli::Output& out, const std::vector<std::string>& blocks) {
   rl::cli::print_blocks(out, blocks, {.blank_between = true, .blank_after = true});
 }
@@ -223,19 +232,10 @@ void print_windy(rl::cli::Output& out, const Settings& s) {
   int last_steps = 0;
   const rl::tabular::EpisodeOptions limit{.max_steps = 100000};
   for (int e = 0; e < episodes; ++e) {
-    EpisodeStats stats;
-    if (out.trace()) {
-      stats = rl::tabular::run_episode(
-          env, agent, rng,
-          {.on_step =
-               [&](const StepInfo& i) {
-                 out.line(fmt::format("  ep {:>3} t {:>4}  {}", e + 1, i.step,
-                                      rl::tabular::format_update(i.update, labels)));
-               }},
-          limit, e);
-    } else {
-      stats = rl::tabular::run_episode(env, agent, rng, limit);
-    }
+    const EpisodeStats stats =
+        out.trace()
+            ? rl::tabular::run_episode(env, agent, rng, trace_lines(out, labels, e), limit, e)
+            : rl::tabular::run_episode(env, agent, rng, limit);
     total += stats.steps;
     last_steps = stats.steps;
     time_steps.push_back(static_cast<double>(total));
@@ -591,19 +591,11 @@ void print_map(rl::cli::Output& out, const Settings& s, const rl::mdp::Gridworld
     Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
     rl::tabular::AnyLearner agent = learner.make(env, settings);
     for (int e = 0; e < episodes; ++e) {
-      EpisodeStats stats;
-      if (interactive && out.trace()) {
-        stats = agent.run_episode(
-            env, rng,
-            {.on_step =
-                 [&](const StepInfo& i) {
-                   out.line(fmt::format("  ep {:>3} t {:>4}  {}", e + 1, i.step,
-                                        rl::tabular::format_update(i.update, labels)));
-                 }},
-            limit, e);
-      } else {
-        stats = agent.run_episode(env, rng, {}, limit, e);
-      }
+      const EpisodeStats stats =
+          agent.run_episode(env, rng,
+                            interactive && out.trace() ? trace_lines(out, labels, e)
+                                                       : rl::tabular::EpisodeObservers{},
+                            limit, e);
       result.steps.push_back(stats.steps);
       result.rewards.push_back(stats.total_reward);
       result.truncated += stats.truncated ? 1 : 0;
