@@ -7,25 +7,25 @@
 // BM_Throughput/<variant>: training environment steps per second at steady state (after 20,000
 // steps), each step being the ε-greedy action, the
 // CartPole step, storing the transition and ONE Adam update on a batch of 64 with a target
-// network. items_per_second = environment steps per second. The issue's target is ≥ 13,500
+// network. items_per_second = environment steps per second. The target is ≥ 13,500
 // (5× Debian's PyTorch 1.13 doing the same on one thread here). The loop runs under
 // FlushDenormals, as train_dqn does; BM_Throughput_DqnSubnormals shows the cost without it.
 // BM_Part/<part>: the pieces of a step alone, for seeing where the time goes.
-// BM_SolveCartPole/<seed>: one whole seeded run as in the issue: greedy evaluation over 100
-// episodes (ε = 0) every 5,000 training steps, stopping at the first average ≥ 475, at most
-// 100,000 steps. Counters: steps_to_475 (0 if never reached), last_eval (the last average), and
-// the wall time of the run (real_time, in seconds, evaluations included).
+// BM_SolveCartPole/<seed>: one whole seeded run against the sample-efficiency target: greedy
+// evaluation over 100 episodes (ε = 0) every 5,000 training steps, stopping at the first average ≥
+// 475, at most 100,000 steps. Counters: steps_to_475 (0 if never reached), last_eval (the last
+// average), and the wall time of the run (real_time, in seconds, evaluations included).
 #include <benchmark/benchmark.h>
 
 #include <array>
 #include <optional>
 #include <span>
 
+#include "core/rng.hpp"
 #include "deep/cartpole.hpp"
 #include "deep/dqn.hpp"
 #include "deep/losses.hpp"
 #include "deep/optimizers.hpp"
-#include "core/rng.hpp"
 
 namespace {
 
@@ -187,7 +187,7 @@ BENCHMARK(BM_Part_SampleUniform64);
 BENCHMARK(BM_Part_SamplePrioritized64);
 BENCHMARK(BM_Part_TrainOn64);
 
-// ---- the issue's sample-efficiency target ----
+// ---- the sample-efficiency target ----
 
 void BM_SolveCartPole(benchmark::State& state) {
   const auto seed = static_cast<std::uint64_t>(state.range(0));

@@ -1,4 +1,4 @@
-// PPO: the clipped objective (eq. 7) on the hand cases, its derivative with respect to the
+// PPO: the clipped objective (eq. 7) on hand cases, its derivative with respect to the
 // ratio (exactly 0 past the clip range on the improving side, A elsewhere, and against finite
 // differences), the adaptive-KL β rule (§4), the gradient of the whole loss L^{CLIP+VF+S} (and of
 // the KL-penalty variant, and with a Gaussian policy) against central finite differences of the
