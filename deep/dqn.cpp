@@ -10,50 +10,37 @@
 #include "core/errors.hpp"
 #include "core/rng.hpp"
 #include "deep/losses.hpp"
+#include "deep/option_check.hpp"
 
 namespace rl::deep {
 namespace {
 
 const DqnOptions& checked(const DqnOptions& o) {
-  auto fail = [](const std::string& what) { throw InvalidOption("DqnOptions: " + what); };
-  auto unit = [&](const char* name, double v) {
-    if (!(v >= 0.0 && v <= 1.0)) fail(fmt::format("{} must be in [0, 1], got {}", name, v));
-  };
-  if (o.layer_sizes.size() < 2) fail("layer_sizes needs at least {inputs, actions}");
-  for (const int n : o.layer_sizes) {
-    if (n < 1) fail(fmt::format("layer_sizes must all be >= 1, got {}", n));
+  const OptionCheck check("DqnOptions");
+  auto str = [](double v) { return fmt::format("{}", v); };
+  if (o.layer_sizes.size() < 2) {
+    check.fail("layer_sizes", fmt::format("{} sizes", o.layer_sizes.size()),
+               "at least {inputs, actions}");
   }
-  if (!(o.learning_rate > 0.0) || !std::isfinite(o.learning_rate)) {
-    fail(fmt::format("learning_rate must be > 0, got {}", o.learning_rate));
-  }
-  if (o.batch_size < 1) fail(fmt::format("batch_size must be >= 1, got {}", o.batch_size));
-  unit("gamma", o.gamma);
-  if (o.buffer_size < o.batch_size) {
-    fail(
-        fmt::format("buffer_size must be >= batch_size ({}), got {}", o.batch_size, o.buffer_size));
-  }
-  if (o.learning_starts < o.batch_size) {
-    fail(fmt::format("learning_starts must be >= batch_size ({}), got {}", o.batch_size,
-                     o.learning_starts));
-  }
-  if (o.train_frequency < 1) {
-    fail(fmt::format("train_frequency must be >= 1, got {}", o.train_frequency));
-  }
-  unit("epsilon_start", o.epsilon_start);
-  unit("epsilon_end", o.epsilon_end);
-  unit("exploration_fraction", o.exploration_fraction);
-  if (o.total_steps < 1) fail(fmt::format("total_steps must be >= 1, got {}", o.total_steps));
-  if (o.target_update_interval < 1) {
-    fail(fmt::format("target_update_interval must be >= 1, got {}", o.target_update_interval));
-  }
-  if (!(o.tau > 0.0 && o.tau <= 1.0)) fail(fmt::format("tau must be in (0, 1], got {}", o.tau));
-  if (!(o.huber_delta > 0.0)) fail(fmt::format("huber_delta must be > 0, got {}", o.huber_delta));
+  check.hidden_sizes("layer_sizes", o.layer_sizes);
+  check.positive("learning_rate", o.learning_rate);
+  check.at_least("batch_size", o.batch_size, 1);
+  check.unit("gamma", o.gamma);
+  check.at_least("buffer_size", o.buffer_size, o.batch_size);
+  check.at_least("learning_starts", o.learning_starts, o.batch_size);
+  check.at_least("train_frequency", o.train_frequency, 1);
+  check.unit("epsilon_start", o.epsilon_start);
+  check.unit("epsilon_end", o.epsilon_end);
+  check.unit("exploration_fraction", o.exploration_fraction);
+  check.at_least("total_steps", o.total_steps, 1);
+  check.at_least("target_update_interval", o.target_update_interval, 1);
+  if (!(o.tau > 0.0 && o.tau <= 1.0)) check.fail("tau", str(o.tau), "(0, 1]");
+  check.positive("huber_delta", o.huber_delta);
   if (!(o.max_grad_norm >= 0.0)) {
-    fail(fmt::format("max_grad_norm must be >= 0 (0: no clipping), got {}", o.max_grad_norm));
+    check.fail("max_grad_norm", str(o.max_grad_norm), "a number >= 0 (0: no clipping)");
   }
-  if (o.n_step < 1) fail(fmt::format("n_step must be >= 1, got {}", o.n_step));
-  if (!(o.adam_epsilon > 0.0))
-    fail(fmt::format("adam_epsilon must be > 0, got {}", o.adam_epsilon));
+  check.at_least("n_step", o.n_step, 1);
+  check.positive("adam_epsilon", o.adam_epsilon);
   return o;
 }
 

@@ -12,23 +12,23 @@ namespace {
 
 void require_positive(const char* option, double v) {
   if (!(v > 0.0) || !std::isfinite(v)) {
-    throw InvalidOption(fmt::format("{} = {}; allowed (0, ∞)", option, v));
+    throw_invalid_option(option, fmt::format("{}", v), "a finite number > 0");
   }
 }
 void require_non_negative(const char* option, double v) {
   if (!(v >= 0.0) || !std::isfinite(v)) {
-    throw InvalidOption(fmt::format("{} = {}; allowed [0, ∞)", option, v));
+    throw_invalid_option(option, fmt::format("{}", v), "a finite number >= 0");
   }
 }
 void require_unit_interval(const char* option, double v) {
-  if (!(v >= 0.0 && v < 1.0))
-    throw InvalidOption(fmt::format("{} = {}; allowed [0, 1)", option, v));
+  if (!(v >= 0.0 && v < 1.0)) throw_invalid_option(option, fmt::format("{}", v), "[0, 1)");
 }
 
 }  // namespace
 
 Optimizer::Optimizer(Eigen::Index n) : n_(n) {
-  if (n < 1) throw InvalidOption(fmt::format("optimizer: num_parameters = {}; allowed ≥ 1", n));
+  if (n < 1)
+    throw_invalid_option("optimizer: num_parameters", std::to_string(n), "a whole number >= 1");
 }
 
 void Optimizer::check_sizes(Eigen::Index params, Eigen::Index grads) const {
@@ -43,8 +43,8 @@ void Optimizer::check_sizes(Eigen::Index params, Eigen::Index grads) const {
 
 Sgd::Sgd(Eigen::Index num_parameters, SgdOptions options)
     : Optimizer(num_parameters), options_(options), v_(Eigen::VectorXd::Zero(num_parameters)) {
-  require_positive("SgdOptions::learning_rate", options.learning_rate);
-  require_unit_interval("SgdOptions::momentum", options.momentum);
+  require_positive("SgdOptions.learning_rate", options.learning_rate);
+  require_unit_interval("SgdOptions.momentum", options.momentum);
 }
 
 void Sgd::step(Eigen::Ref<Eigen::VectorXd> params, const Eigen::Ref<const Eigen::VectorXd>& grads) {
@@ -71,9 +71,9 @@ RmsProp::RmsProp(Eigen::Index num_parameters, RmsPropOptions options)
       options_(options),
       s_(Eigen::VectorXd::Zero(num_parameters)),
       m_(Eigen::VectorXd::Zero(num_parameters)) {
-  require_positive("RmsPropOptions::learning_rate", options.learning_rate);
-  require_unit_interval("RmsPropOptions::decay", options.decay);
-  require_positive("RmsPropOptions::epsilon", options.epsilon);
+  require_positive("RmsPropOptions.learning_rate", options.learning_rate);
+  require_unit_interval("RmsPropOptions.decay", options.decay);
+  require_positive("RmsPropOptions.epsilon", options.epsilon);
 }
 
 void RmsProp::step(Eigen::Ref<Eigen::VectorXd> params,
@@ -109,10 +109,10 @@ Adam::Adam(Eigen::Index num_parameters, AdamOptions options)
       options_(options),
       m_(Eigen::VectorXd::Zero(num_parameters)),
       v_(Eigen::VectorXd::Zero(num_parameters)) {
-  require_positive("AdamOptions::learning_rate", options.learning_rate);
-  require_unit_interval("AdamOptions::beta1", options.beta1);
-  require_unit_interval("AdamOptions::beta2", options.beta2);
-  require_positive("AdamOptions::epsilon", options.epsilon);
+  require_positive("AdamOptions.learning_rate", options.learning_rate);
+  require_unit_interval("AdamOptions.beta1", options.beta1);
+  require_unit_interval("AdamOptions.beta2", options.beta2);
+  require_positive("AdamOptions.epsilon", options.epsilon);
 }
 
 void Adam::step(Eigen::Ref<Eigen::VectorXd> params,

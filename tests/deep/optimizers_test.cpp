@@ -216,22 +216,22 @@ TEST(Optimizers, InvalidOptionsThrowNamingTheOption) {
   };
   using ::testing::HasSubstr;
   EXPECT_THAT(message([] { Sgd(2, {.learning_rate = -0.1}); }),
-              HasSubstr("SgdOptions::learning_rate = -0.1; allowed (0, ∞)"));
+              HasSubstr("SgdOptions.learning_rate = -0.1: allowed: a finite number > 0"));
   EXPECT_THAT(message([] { Sgd(2, {.momentum = 1.0}); }),
-              HasSubstr("SgdOptions::momentum = 1; allowed [0, 1)"));
+              HasSubstr("SgdOptions.momentum = 1: allowed: [0, 1)"));
   EXPECT_THAT(message([] { RmsProp(2, {.learning_rate = 0.0}); }),
-              HasSubstr("RmsPropOptions::learning_rate"));
-  EXPECT_THAT(message([] { RmsProp(2, {.decay = 1.0}); }), HasSubstr("RmsPropOptions::decay"));
-  EXPECT_THAT(message([] { RmsProp(2, {.epsilon = 0.0}); }), HasSubstr("RmsPropOptions::epsilon"));
+              HasSubstr("RmsPropOptions.learning_rate"));
+  EXPECT_THAT(message([] { RmsProp(2, {.decay = 1.0}); }), HasSubstr("RmsPropOptions.decay"));
+  EXPECT_THAT(message([] { RmsProp(2, {.epsilon = 0.0}); }), HasSubstr("RmsPropOptions.epsilon"));
   EXPECT_THAT(message([] { Adam(2, {.learning_rate = -1e-3}); }),
-              HasSubstr("AdamOptions::learning_rate"));
+              HasSubstr("AdamOptions.learning_rate"));
   EXPECT_THAT(message([] { Adam(2, {.beta1 = 1.0}); }),
-              HasSubstr("AdamOptions::beta1 = 1; allowed [0, 1)"));
-  EXPECT_THAT(message([] { Adam(2, {.beta2 = -0.1}); }), HasSubstr("AdamOptions::beta2 = -0.1"));
-  EXPECT_THAT(message([] { Adam(2, {.epsilon = -1.0}); }), HasSubstr("AdamOptions::epsilon"));
+              HasSubstr("AdamOptions.beta1 = 1: allowed: [0, 1)"));
+  EXPECT_THAT(message([] { Adam(2, {.beta2 = -0.1}); }), HasSubstr("AdamOptions.beta2 = -0.1"));
+  EXPECT_THAT(message([] { Adam(2, {.epsilon = -1.0}); }), HasSubstr("AdamOptions.epsilon"));
   EXPECT_THAT(message([] { Adam(0); }), HasSubstr("num_parameters = 0"));
   EXPECT_THAT(message([] { Adam(2, {.learning_rate = std::nan("")}); }),
-              HasSubstr("AdamOptions::learning_rate = nan"));
+              HasSubstr("AdamOptions.learning_rate = nan"));
 }
 
 }  // namespace
