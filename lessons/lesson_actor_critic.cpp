@@ -20,19 +20,20 @@
 
 #include <fmt/core.h>
 
+#include "core/rng.hpp"
 #include "deep/ddpg.hpp"
 #include "deep/pendulum.hpp"
 #include "deep/policy_trainer.hpp"
 #include "deep/ppo.hpp"
 #include "deep/sac.hpp"
 #include "deep/td3.hpp"
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/policy_training.hpp"
 #include "lessons/cli/registry.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/surface.hpp"
 #include "lessons/text/table.hpp"
-#include "core/rng.hpp"
 
 namespace {
 
@@ -57,9 +58,7 @@ struct Settings {
 
 enum Stream : std::uint64_t { kDdpg = 10, kTd3 = 11, kSac = 12, kPpo = 13, kTest = 1000 };
 
-std::string number(double x) {
-  return fmt::format("{:g}", x);
-}
+using rl::cli::number;
 
 // The trained learners of one seed, kept for the value and torque grids.
 struct OffPolicyRuns {

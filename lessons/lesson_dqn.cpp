@@ -22,17 +22,18 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "deep/cartpole.hpp"
 #include "deep/dqn.hpp"
 #include "deep/mlp.hpp"
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/policy_training.hpp"
 #include "lessons/cli/registry.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/progress.hpp"
 #include "lessons/text/table.hpp"
-#include "core/errors.hpp"
-#include "core/rng.hpp"
 
 namespace {
 
@@ -67,9 +68,7 @@ struct Settings {
 // Random streams of the lesson.
 enum Stream : std::uint64_t { kTrain = 0, kEval = 1000, kFinal = 2000, kRender = 3000 };
 
-std::string number(double x) {
-  return fmt::format("{:g}", x);
-}
+using rl::cli::number;
 
 // The agent's options from the flags (the defaults are DqnOptions' own, tuned for CartPole).
 DqnOptions agent_options(const Settings& s, long long total_steps, bool quick) {

@@ -19,12 +19,15 @@
 
 #include <fmt/core.h>
 
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "deep/acrobot.hpp"
 #include "deep/cartpole.hpp"
 #include "deep/mountain_car.hpp"
 #include "deep/pendulum.hpp"
 #include "deep/semi_gradient_sarsa.hpp"
 #include "deep/tile_coding.hpp"
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/registry.hpp"
 #include "lessons/lesson_fa.hpp"
@@ -32,8 +35,6 @@
 #include "lessons/text/grid.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
-#include "core/errors.hpp"
-#include "core/rng.hpp"
 #include "mdp/worker_team.hpp"
 
 namespace rl::lessons {
@@ -230,9 +231,7 @@ struct Settings {
 // Curves, numbered for their random streams.
 enum Curve : std::uint64_t { kSurface = 1, kAlphaCurves = 10, kDemo = 40 };
 
-std::string number(double x) {
-  return fmt::format("{:g}", x);
-}
+using rl::cli::number;
 
 MountainCar make_env(const Settings& s) {
   return MountainCar({.time_limit = s.time_limit > 0 ? s.time_limit : kBookLimit});

@@ -20,6 +20,8 @@
 
 #include <fmt/core.h>
 
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "deep/a2c.hpp"
 #include "deep/cartpole.hpp"
 #include "deep/policy_heads.hpp"
@@ -27,14 +29,13 @@
 #include "deep/ppo.hpp"
 #include "deep/reinforce.hpp"
 #include "deep/short_corridor.hpp"
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/policy_training.hpp"
 #include "lessons/cli/registry.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/surface.hpp"
 #include "lessons/text/table.hpp"
-#include "core/errors.hpp"
-#include "core/rng.hpp"
 
 namespace {
 
@@ -63,9 +64,7 @@ struct Settings {
 // Random streams of the lesson.
 enum Stream : std::uint64_t { kReinforce = 0, kBaseline = 1, kA2c = 2, kPpo = 3, kTest = 1000 };
 
-std::string number(double x) {
-  return fmt::format("{:g}", x);
-}
+using rl::cli::number;
 
 // ---------------------------------------------------------------------------------------------
 // 1. The short corridor
