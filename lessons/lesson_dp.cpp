@@ -22,6 +22,7 @@
 
 #include <fmt/core.h>
 
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
@@ -151,13 +152,7 @@ State most_likely_start(const FiniteMdp& mdp) {
 
 // --- Grids ---------------------------------------------------------------------------------
 
-int block_width(const std::string& block) {
-  int width = 0;
-  for (const std::string& l : rl::text::split_lines(block)) {
-    width = std::max(width, rl::text::display_width(l));
-  }
-  return width;
-}
+using rl::cli::block_width;
 
 // A grid too wide for boxes, as a plain table: one row per grid row, one column per grid column.
 std::string grid_as_table(const FiniteMdp& mdp, const std::vector<double>& cells,
@@ -232,22 +227,7 @@ bool arrows_drawable(const FiniteMdp& mdp) {
 
 // Prints blocks side by side, as many per line as fit in 100 columns.
 void print_blocks(const Context& c, const std::vector<std::string>& blocks, int gap = 3) {
-  std::vector<std::string> row;
-  int width = 0;
-  auto flush = [&] {
-    if (row.empty()) return;
-    c.out.print(rl::text::side_by_side(row, gap));
-    c.out.line();
-    row.clear();
-    width = 0;
-  };
-  for (const std::string& block : blocks) {
-    const int this_width = block_width(block);
-    if (!row.empty() && width + gap + this_width > 100) flush();
-    width += (row.empty() ? 0 : gap) + this_width;
-    row.push_back(block);
-  }
-  flush();
+  rl::cli::print_blocks(c.out, blocks, {.gap = gap});
 }
 
 // --- Tracing one backup --------------------------------------------------------------------
