@@ -86,8 +86,7 @@ Agent parse_agent(const std::string& raw, int arms, int steps) {
     if (kind == "eps") return EpsilonGreedy(arms, {.epsilon = value(), .alpha = alpha});
     if (kind == "eps-1/t") {
       return EpsilonGreedy(
-          arms,
-          {.epsilon = value(), .schedule = EpsilonDecay::InverseTime, .decay_steps = arms});
+          arms, {.epsilon = value(), .schedule = EpsilonDecay::InverseTime, .decay_steps = arms});
     }
     if (kind == "eps-linear") {
       return EpsilonGreedy(arms, {.epsilon = value(),

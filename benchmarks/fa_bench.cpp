@@ -12,13 +12,13 @@
 // items_per_second = environment steps (or tile-coder calls) per second.
 #include <benchmark/benchmark.h>
 
+#include "core/rng.hpp"
 #include "deep/acrobot.hpp"
 #include "deep/cartpole.hpp"
 #include "deep/mountain_car.hpp"
 #include "deep/pendulum.hpp"
 #include "deep/semi_gradient_sarsa.hpp"
 #include "deep/tile_coding.hpp"
-#include "core/rng.hpp"
 
 namespace {
 

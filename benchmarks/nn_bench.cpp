@@ -16,10 +16,10 @@
 //   Eigen's bare 64×64×64 product for calibration.
 #include <benchmark/benchmark.h>
 
+#include "core/rng.hpp"
 #include "deep/losses.hpp"
 #include "deep/mlp.hpp"
 #include "deep/optimizers.hpp"
-#include "core/rng.hpp"
 
 namespace {
 

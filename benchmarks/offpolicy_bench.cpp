@@ -12,11 +12,11 @@
 // BM_Update_<algo>: one update alone on a fixed batch, to see the share of the networks.
 #include <benchmark/benchmark.h>
 
+#include "core/rng.hpp"
 #include "deep/ddpg.hpp"
 #include "deep/flush_denormals.hpp"
 #include "deep/sac.hpp"
 #include "deep/td3.hpp"
-#include "core/rng.hpp"
 
 namespace {
 

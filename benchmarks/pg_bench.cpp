@@ -16,10 +16,10 @@
 
 #include <vector>
 
+#include "core/rng.hpp"
 #include "deep/a2c.hpp"
 #include "deep/flush_denormals.hpp"
 #include "deep/ppo.hpp"
-#include "core/rng.hpp"
 
 namespace {
 

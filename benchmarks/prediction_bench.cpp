@@ -14,9 +14,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "core/rng.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "mdp/random_walk.hpp"
-#include "core/rng.hpp"
 #include "mdp/trajectory.hpp"
 #include "tabular/batch_prediction.hpp"
 #include "tabular/episode_loop.hpp"

@@ -17,10 +17,10 @@
 
 #include <optional>
 
+#include "core/rng.hpp"
 #include "deep/flush_denormals.hpp"
 #include "deep/reinforce.hpp"
 #include "deep/short_corridor.hpp"
-#include "core/rng.hpp"
 
 namespace {
 

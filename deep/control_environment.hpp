@@ -1,9 +1,9 @@
 // Control environments: continuous observations, discrete (and optionally continuous) actions.
 //
 // The classic control problems of Gymnasium (CartPole-v1, MountainCar-v0, Acrobot-v1,
-// Pendulum-v1) with their exact dynamics and constants (Gymnasium's classic_control sources). They are
-// the continuous-state counterpart of rl::mdp::Environment: the agent sees an observation vector
-// instead of a state index, so it needs a function approximator (tile coding, an MLP).
+// Pendulum-v1) with their exact dynamics and constants (Gymnasium's classic_control sources). They
+// are the continuous-state counterpart of rl::mdp::Environment: the agent sees an observation
+// vector instead of a state index, so it needs a function approximator (tile coding, an MLP).
 //
 // Use:
 //

@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "deep/control_environment.hpp"
 #include "core/registry.hpp"
+#include "deep/control_environment.hpp"
 
 namespace rl::deep {
 

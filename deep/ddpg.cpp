@@ -6,9 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "deep/control_environments.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/control_environments.hpp"
 
 namespace rl::deep {
 namespace {

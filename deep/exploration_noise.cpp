@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "deep/policy_heads.hpp"
 #include "core/errors.hpp"
+#include "deep/policy_heads.hpp"
 
 namespace rl::deep {
 namespace {

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "deep/control_environments.hpp"
-#include "deep/control_render.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/control_environments.hpp"
+#include "deep/control_render.hpp"
 
 namespace rl::deep {
 

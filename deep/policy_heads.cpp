@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "deep/losses.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/losses.hpp"
 
 namespace rl::deep {
 

@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "deep/flush_denormals.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/flush_denormals.hpp"
 
 namespace rl::deep {
 

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "deep/control_environments.hpp"
 #include "deep/flush_denormals.hpp"
 #include "deep/short_corridor.hpp"
-#include "core/errors.hpp"
-#include "core/rng.hpp"
 
 namespace rl::deep {
 

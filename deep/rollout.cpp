@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "deep/control_environments.hpp"
 #include "core/errors.hpp"
+#include "deep/control_environments.hpp"
 
 namespace rl::deep {
 namespace {

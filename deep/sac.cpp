@@ -7,10 +7,10 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "deep/control_environments.hpp"
-#include "deep/policy_heads.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/control_environments.hpp"
+#include "deep/policy_heads.hpp"
 
 namespace rl::deep {
 namespace {

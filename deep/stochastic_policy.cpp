@@ -6,10 +6,10 @@
 #include <numbers>
 #include <string>
 
-#include "deep/control_environment.hpp"  // as_vector
-#include "deep/policy_heads.hpp"         // standard_normal
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/control_environment.hpp"  // as_vector
+#include "deep/policy_heads.hpp"         // standard_normal
 
 namespace rl::deep {
 namespace {

@@ -28,9 +28,9 @@
 #include <span>
 #include <vector>
 
+#include "core/types.hpp"
 #include "deep/control_environment.hpp"
 #include "deep/mlp.hpp"
-#include "core/types.hpp"
 
 namespace rl::deep {
 

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "deep/control_environments.hpp"
-#include "deep/policy_heads.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/control_environments.hpp"
+#include "deep/policy_heads.hpp"
 
 namespace rl::deep {
 namespace {

@@ -20,14 +20,14 @@
 #include "bandits/parameter_study.hpp"
 #include "bandits/regret.hpp"
 #include "bandits/testbed.hpp"
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/registry.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/progress.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
-#include "core/errors.hpp"
-#include "core/rng.hpp"
 
 namespace {
 

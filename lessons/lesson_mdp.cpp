@@ -14,6 +14,7 @@
 
 #include <fmt/core.h>
 
+#include "core/rng.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
@@ -25,7 +26,6 @@
 #include "mdp/gridworlds.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "mdp/policy.hpp"
-#include "core/rng.hpp"
 #include "mdp/trajectory.hpp"
 
 namespace rl::lessons {

@@ -15,12 +15,12 @@
 
 #include <fmt/core.h>
 
+#include "core/rng.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/registry.hpp"
 #include "lessons/lesson_minimax.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/table.hpp"
-#include "core/rng.hpp"
 #include "planning/alpha_beta.hpp"
 #include "planning/clock.hpp"
 #include "planning/connect_four.hpp"

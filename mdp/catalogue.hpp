@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "mdp/finite_mdp.hpp"
 #include "core/registry.hpp"
+#include "mdp/finite_mdp.hpp"
 
 namespace rl::mdp {
 

@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "core/errors.hpp"
 #include "mdp/catalogue.hpp"
 #include "mdp/embedded_maps.hpp"
-#include "core/errors.hpp"
 
 namespace rl::mdp {
 

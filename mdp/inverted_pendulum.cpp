@@ -10,9 +10,9 @@
 
 #include <fmt/format.h>
 
-#include "mdp/catalogue.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "mdp/catalogue.hpp"
 
 namespace rl::mdp {
 

@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "mdp/catalogue.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "mdp/catalogue.hpp"
 
 namespace rl::mdp {
 

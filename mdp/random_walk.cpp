@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "mdp/catalogue.hpp"
 #include "core/errors.hpp"
+#include "mdp/catalogue.hpp"
 
 namespace rl::mdp {
 

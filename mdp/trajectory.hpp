@@ -13,9 +13,9 @@
 
 #include <fmt/format.h>
 
-#include "mdp/environment.hpp"
 #include "core/errors.hpp"
 #include "core/types.hpp"
+#include "mdp/environment.hpp"
 
 namespace rl::mdp {
 

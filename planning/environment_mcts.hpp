@@ -26,9 +26,9 @@
 #include <span>
 #include <vector>
 
-#include "mdp/environment.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "mdp/environment.hpp"
 #include "planning/clock.hpp"
 #include "planning/mcts_tree.hpp"
 

@@ -26,9 +26,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/registry.hpp"
 #include "mdp/environment.hpp"
 #include "mdp/mdp_environment.hpp"
-#include "core/registry.hpp"
 #include "tabular/episode_loop.hpp"
 
 namespace rl::tabular {

@@ -93,12 +93,11 @@ TEST(EpsilonGreedy, GreedyBreaksInitialTiesUniformly) {
 }
 
 TEST(EpsilonGreedy, SchedulesByHand) {
-  EpsilonGreedy inverse(
-      10, {.epsilon = 0.5, .schedule = EpsilonDecay::InverseTime, .decay_steps = 10});
+  EpsilonGreedy inverse(10,
+                        {.epsilon = 0.5, .schedule = EpsilonDecay::InverseTime, .decay_steps = 10});
   EXPECT_DOUBLE_EQ(inverse.epsilon_at(5), 0.5);    // t ≤ τ: ε
   EXPECT_DOUBLE_EQ(inverse.epsilon_at(20), 0.25);  // ε τ / t
-  EpsilonGreedy linear(10,
-                       {.epsilon = 0.4, .schedule = EpsilonDecay::Linear, .decay_steps = 100});
+  EpsilonGreedy linear(10, {.epsilon = 0.4, .schedule = EpsilonDecay::Linear, .decay_steps = 100});
   EXPECT_DOUBLE_EQ(linear.epsilon_at(1), 0.4);
   EXPECT_DOUBLE_EQ(linear.epsilon_at(51), 0.2);
   EXPECT_DOUBLE_EQ(linear.epsilon_at(101), 0.0);

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "deep/cartpole.hpp"
-#include "deep/pendulum.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/cartpole.hpp"
+#include "deep/pendulum.hpp"
 
 namespace rl::deep {
 namespace {

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <string>
 
-#include "deep/policy_heads.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/policy_heads.hpp"
 
 namespace rl::deep {
 namespace {

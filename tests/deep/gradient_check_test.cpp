@@ -13,8 +13,8 @@
 
 #include <string>
 
-#include "deep/losses.hpp"
 #include "core/rng.hpp"
+#include "deep/losses.hpp"
 
 namespace rl::deep {
 namespace {

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <span>
 
+#include "core/rng.hpp"
 #include "deep/a2c.hpp"
 #include "deep/cartpole.hpp"
 #include "deep/ddpg.hpp"
@@ -25,7 +26,6 @@
 #include "deep/sac.hpp"
 #include "deep/short_corridor.hpp"
 #include "deep/td3.hpp"
-#include "core/rng.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define RL_COUNT_MALLOC 0

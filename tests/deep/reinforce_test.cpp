@@ -15,13 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "deep/advantages.hpp"
 #include "deep/cartpole.hpp"
 #include "deep/gradient_check.hpp"
 #include "deep/policy_heads.hpp"
 #include "deep/short_corridor.hpp"
-#include "core/errors.hpp"
-#include "core/rng.hpp"
 
 namespace rl::deep {
 namespace {

@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "deep/n_step.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/n_step.hpp"
 
 namespace rl::deep {
 namespace {

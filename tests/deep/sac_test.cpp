@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "deep/pendulum.hpp"
-#include "deep/policy_heads.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/pendulum.hpp"
+#include "deep/policy_heads.hpp"
 
 namespace rl::deep {
 namespace {

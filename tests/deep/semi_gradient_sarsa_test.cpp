@@ -8,9 +8,9 @@
 #include <cmath>
 #include <vector>
 
-#include "deep/mountain_car.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/mountain_car.hpp"
 
 namespace rl::deep {
 namespace {

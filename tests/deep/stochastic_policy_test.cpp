@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "deep/gradient_check.hpp"
-#include "deep/policy_heads.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/gradient_check.hpp"
+#include "deep/policy_heads.hpp"
 
 namespace rl::deep {
 namespace {

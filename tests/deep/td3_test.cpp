@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "deep/pendulum.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
+#include "deep/pendulum.hpp"
 
 namespace rl::deep {
 namespace {

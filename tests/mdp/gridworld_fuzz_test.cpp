@@ -13,8 +13,8 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/gridworld_map.hpp"
 #include "core/rng.hpp"
+#include "mdp/gridworld_map.hpp"
 
 namespace rl::mdp {
 namespace {

@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "mdp/mdp_environment.hpp"
 #include "core/rng.hpp"
+#include "mdp/mdp_environment.hpp"
 
 namespace rl::mdp {
 namespace {

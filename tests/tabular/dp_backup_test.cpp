@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "dp_test_models.hpp"
 #include "core/errors.hpp"
+#include "dp_test_models.hpp"
 #include "mdp/gridworlds.hpp"
 #include "tabular/sweep_model.hpp"
 #include "tabular/value_iteration.hpp"

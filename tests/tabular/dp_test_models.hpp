@@ -6,9 +6,9 @@
 
 #include <Eigen/Dense>
 
+#include "core/rng.hpp"
 #include "mdp/finite_mdp.hpp"
 #include "mdp/policy.hpp"
-#include "core/rng.hpp"
 
 namespace rl::tabular::testing {
 

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "dp_test_models.hpp"
 #include "core/errors.hpp"
+#include "dp_test_models.hpp"
 #include "mdp/gridworlds.hpp"
 #include "tabular/policy_iteration.hpp"
 #include "tabular/value_iteration.hpp"

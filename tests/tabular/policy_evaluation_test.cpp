@@ -6,8 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "dp_test_models.hpp"
 #include "core/errors.hpp"
+#include "dp_test_models.hpp"
 #include "mdp/gridworlds.hpp"
 #include "tabular/sweep_model.hpp"
 
@@ -108,9 +108,8 @@ TEST(IterativePolicyEvaluation, GivenSweepOrderIsUsedAsIs) {
   // The order passed in gives the sweeps of the order the evaluation would compute itself.
   const auto mdp = mdp::small_gridworld_4_1();
   const TabularPolicy pi = TabularPolicy::uniform(mdp);
-  const EvaluationOptions options{.gamma = 1.0,
-                                  .mode = SweepMode::InPlace,
-                                  .order = StateOrder::BackwardFromTerminals};
+  const EvaluationOptions options{
+      .gamma = 1.0, .mode = SweepMode::InPlace, .order = StateOrder::BackwardFromTerminals};
   IterativePolicyEvaluation own(mdp, pi, options);
   IterativePolicyEvaluation given(mdp, pi, options, Values::Zero(16),
                                   sweep_order(mdp, StateOrder::BackwardFromTerminals));
@@ -131,8 +130,8 @@ TEST(IterativePolicyEvaluation, RenumberedSweepsEqualThePlainInPlaceSweep) {
       const PolicyChain chain(mdp, pi);
       const std::vector<State> states = sweep_order(mdp, order);
       Values plain = Values::Zero(30);
-      IterativePolicyEvaluation fast(
-          mdp, pi, {.gamma = 0.9, .mode = SweepMode::InPlace, .order = order});
+      IterativePolicyEvaluation fast(mdp, pi,
+                                     {.gamma = 0.9, .mode = SweepMode::InPlace, .order = order});
       for (int k = 0; k < 6; ++k) {
         const double plain_delta = sweep_in_place(chain, 0.9, plain, states);
         EXPECT_EQ(fast.sweep(), plain_delta);

@@ -5,8 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "dp_test_models.hpp"
 #include "core/errors.hpp"
+#include "dp_test_models.hpp"
 #include "mdp/gridworlds.hpp"
 
 namespace rl::tabular {
@@ -119,9 +119,8 @@ TEST(IsGreedyFor, AgreesWithCountingChangedStates) {
     for (State s = 0; s < 30; ++s) {
       if (!g.actions[s].empty()) first[static_cast<std::size_t>(s)] = g.actions[s].front();
     }
-    for (const TabularPolicy& pi :
-         {TabularPolicy::uniform(mdp), testing::random_policy(mdp, seed), g.policy,
-          TabularPolicy::deterministic(mdp, first)}) {
+    for (const TabularPolicy& pi : {TabularPolicy::uniform(mdp), testing::random_policy(mdp, seed),
+                                    g.policy, TabularPolicy::deterministic(mdp, first)}) {
       EXPECT_EQ(is_greedy_for(mdp, pi, v, 0.9), count_changed_states(mdp, pi, g.actions) == 0);
     }
     EXPECT_TRUE(is_greedy_for(mdp, g.policy, v, 0.9));

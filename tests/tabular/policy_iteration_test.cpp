@@ -5,8 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "dp_test_models.hpp"
 #include "core/errors.hpp"
+#include "dp_test_models.hpp"
 #include "mdp/gridworlds.hpp"
 #include "mdp/jacks_car_rental.hpp"
 #include "tabular/policy_evaluation.hpp"
@@ -144,11 +144,11 @@ TEST(PolicyIteration, ModifiedEvaluationEndsAsPolicyIterationDoes) {
     const auto mdp = testing::random_test_mdp(40, 3, seed, 2);
     const PolicyIterationResult exact = policy_iteration(mdp, {.gamma = 0.9});
     for (int check : {1, 3, 32}) {
-      const PolicyIterationResult modified = policy_iteration(
-          mdp, {.gamma = 0.9,
-                .evaluation = EvaluationMethod::Modified,
-                .theta = 1e-12,
-                .sweeps_per_check = check});
+      const PolicyIterationResult modified =
+          policy_iteration(mdp, {.gamma = 0.9,
+                                 .evaluation = EvaluationMethod::Modified,
+                                 .theta = 1e-12,
+                                 .sweeps_per_check = check});
       ASSERT_TRUE(modified.converged);
       EXPECT_LT((exact.values - modified.values).lpNorm<Eigen::Infinity>(), 1e-9);
       EXPECT_EQ(exact.optimal_actions, modified.optimal_actions);
@@ -163,9 +163,10 @@ TEST(PolicyIteration, ModifiedEvaluationEndsAsPolicyIterationDoes) {
 
 TEST(PolicyIteration, ModifiedSolvesExample41) {
   const auto mdp = mdp::small_gridworld_4_1();
-  const PolicyIterationResult r = policy_iteration(
-      mdp, {.gamma = 1.0, .evaluation = EvaluationMethod::Modified, .theta = 1e-12,
-            .sweeps_per_check = 2});
+  const PolicyIterationResult r = policy_iteration(mdp, {.gamma = 1.0,
+                                                         .evaluation = EvaluationMethod::Modified,
+                                                         .theta = 1e-12,
+                                                         .sweeps_per_check = 2});
   ASSERT_TRUE(r.converged);
   for (int row = 0; row < 4; ++row) {
     for (int col = 0; col < 4; ++col) {

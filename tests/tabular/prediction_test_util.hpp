@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/rng.hpp"
 #include "mdp/finite_mdp.hpp"
 #include "mdp/mdp_environment.hpp"
 #include "mdp/policy.hpp"
-#include "core/rng.hpp"
 #include "mdp/trajectory.hpp"
 #include "tabular/td_common.hpp"
 

@@ -34,7 +34,10 @@ class Ucb1Tuned {
     const double old = q_[arm];
     q_[arm] += (reward - old) / n_[arm];  // sample average, S&B eq. 2.4
     sq_[arm] += reward * reward;
-    return {.arm = arm, .reward = reward, .old_estimate = old, .new_estimate = q_[arm],
+    return {.arm = arm,
+            .reward = reward,
+            .old_estimate = old,
+            .new_estimate = q_[arm],
             .step_size = 1.0 / n_[arm]};
   }
   void reset() { *this = Ucb1Tuned(arms()); }

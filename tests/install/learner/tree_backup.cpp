@@ -16,7 +16,9 @@ class TreeBackup {
   TreeBackup(const rl::mdp::Environment& env, double alpha, double gamma, double epsilon)
       : legal_(env),
         q_(ActionValues::Zero(legal_.num_states(), legal_.num_actions())),
-        alpha_(alpha), gamma_(gamma), epsilon_(epsilon) {}
+        alpha_(alpha),
+        gamma_(gamma),
+        epsilon_(epsilon) {}
 
   rl::Action act(rl::State s, rl::Rng& rng) const {
     return epsilon_greedy_action(q_, s, legal_, epsilon_, rng);
@@ -28,9 +30,16 @@ class TreeBackup {
     const double old = q_(t.state, t.action);
     const double target = t.reward + gamma_ * bootstrap;
     q_(t.state, t.action) = old + alpha_ * (target - old);
-    return {.state = t.state, .action = t.action, .old_value = old, .target = target,
-            .td_error = target - old, .new_value = q_(t.state, t.action), .alpha = alpha_,
-            .reward = t.reward, .discount = t.terminated ? 0.0 : gamma_, .bootstrap = bootstrap,
+    return {.state = t.state,
+            .action = t.action,
+            .old_value = old,
+            .target = target,
+            .td_error = target - old,
+            .new_value = q_(t.state, t.action),
+            .alpha = alpha_,
+            .reward = t.reward,
+            .discount = t.terminated ? 0.0 : gamma_,
+            .bootstrap = bootstrap,
             .next = t.next};
   }
   const ActionValues& q() const { return q_; }
@@ -44,13 +53,16 @@ class TreeBackup {
 const LearnerRegistrar registrar{
     {.name = "tree-backup",
      .title = "Tree Backup",
-     .formula = [](const LearnerSettings&) {
-       return std::string("Q(S,A) <- Q(S,A) + alpha [ R + gamma sum_a pi(a|S') Q(S',a) - Q(S,A) ],"
-                          " pi greedy   (7.16)");
-     },
-     .make = [](const rl::mdp::Environment& env, const LearnerSettings& s) {
-       return AnyLearner(TreeBackup(env, s.alpha, s.gamma, s.epsilon));
-     },
+     .formula =
+         [](const LearnerSettings&) {
+           return std::string(
+               "Q(S,A) <- Q(S,A) + alpha [ R + gamma sum_a pi(a|S') Q(S',a) - Q(S,A) ],"
+               " pi greedy   (7.16)");
+         },
+     .make =
+         [](const rl::mdp::Environment& env, const LearnerSettings& s) {
+           return AnyLearner(TreeBackup(env, s.alpha, s.gamma, s.epsilon));
+         },
      .order = 200}};
 
 }  // namespace

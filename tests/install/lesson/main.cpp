@@ -50,4 +50,6 @@ const rl::cli::Registrar registrar{{.name = "lesson-geometric",
 
 }  // namespace
 
-int main(int argc, char** argv) { return rl::cli::run_lesson("lesson-geometric", argc, argv); }
+int main(int argc, char** argv) {
+  return rl::cli::run_lesson("lesson-geometric", argc, argv);
+}
