@@ -47,7 +47,8 @@ TEST_P(TourWalk, FitsAScreenOrTwoWithinOneHundredColumns) {
     EXPECT_LE(rl::text::display_width(line), 100) << line;
     if (GetParam()) {
       for (const char c : line) {
-        ASSERT_LT(static_cast<unsigned char>(c), 128u) << "--ascii printed a non-ASCII byte: " << line;
+        ASSERT_LT(static_cast<unsigned char>(c), 128u)
+            << "--ascii printed a non-ASCII byte: " << line;
       }
     }
   }
