@@ -1,14 +1,23 @@
 include(GoogleTest)
 
 # One test binary per module folder: tests/<module>/*_test.cpp -> <module>_tests.
+# TARGET and SOURCES override the binary's name and the globbed sources.
 function(rl_add_test_folder folder)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  cmake_parse_arguments(ARG "" "TARGET" "DEPS;SOURCES" ${ARGN})
+  if(ARG_SOURCES)
+    set(sources ${ARG_SOURCES})
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  endif()
   if(NOT sources)
     return()
   endif()
-  string(REPLACE "/" "_" target ${folder})
-  set(target ${target}_tests)
+  if(ARG_TARGET)
+    set(target ${ARG_TARGET})
+  else()
+    string(REPLACE "/" "_" target ${folder})
+    set(target ${target}_tests)
+  endif()
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${target} PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -36,9 +45,22 @@ rl_add_test_folder(text DEPS rl::text)
 rl_add_test_folder(cli DEPS rl::cli)
 # The gdb pretty-printers (scripts/gdb), on a tiny program run in batch gdb.
 add_subdirectory(debug)
-# Tests of lesson bodies (helpers in lessons/*.cpp) link every lesson.
+# Tests of lesson bodies: tests/lessons/lesson_x_test.cpp is the binary lesson_x_tests and links
+# lesson_x's body only, so a change to one lesson relinks one test binary; the other files there
+# (the tour's) link every body.
 if(RL_BUILD_LESSONS)
-  rl_add_test_folder(lessons DEPS ${RL_LESSON_BODIES})
+  file(GLOB lesson_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lessons/*_test.cpp)
+  set(shared_lesson_tests "")
+  foreach(src ${lesson_tests})
+    get_filename_component(name ${src} NAME_WE)
+    string(REGEX REPLACE "_test$" "" stem ${name})
+    if(TARGET rl_lesson_body_${stem})
+      rl_add_test_folder(lessons TARGET ${stem}_tests SOURCES ${src} DEPS rl_lesson_body_${stem})
+    else()
+      list(APPEND shared_lesson_tests ${src})
+    endif()
+  endforeach()
+  rl_add_test_folder(lessons SOURCES ${shared_lesson_tests} DEPS ${RL_LESSON_BODIES})
 endif()
 
 # Every lesson runs in the suite with --quick (and once more in plain ASCII without colour).
