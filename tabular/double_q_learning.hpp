@@ -77,7 +77,9 @@ inline Update DoubleQLearning::update(const Transition& t, Rng& rng) {
     u.next = t.next;
     u.discount = options_.gamma;
     // A* = argmax_a Q_learner(S′,a) (ties at random), valued by the other table.
-    u.next_action = greedy_action(
+    // (greedy_action_branch_free returns what greedy_action returns, without mispredicted
+    // branches.)
+    u.next_action = greedy_action_branch_free(
         legal_(t.next), [&](Action a) { return learner(t.next, a); }, rng);
     u.bootstrap = u.next_action == kNoAction ? 0.0 : critic(t.next, u.next_action);
   }

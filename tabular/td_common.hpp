@@ -141,14 +141,33 @@ Action greedy_action(std::span<const Action> legal, const ValueOf& value, Rng& r
   return kNoAction;  // not reached
 }
 
-// ε-greedy: with probability ε a uniformly random legal action, otherwise a greedy one.
+// greedy_action(legal, value, rng) without data-dependent branches when the maximum is unique:
+// the same action, and the same random numbers drawn (td_common_test holds them equal). One pass
+// finds the best value, a second counts the tied actions and keeps one of them with conditional
+// moves; a branch on which action is greedy would often be mispredicted. Ties go to greedy_action.
+template <class ValueOf>
+Action greedy_action_branch_free(std::span<const Action> legal, const ValueOf& value, Rng& rng) {
+  const double best = max_value(legal, value);
+  Action chosen = kNoAction;
+  int ties = 0;
+  for (const Action a : legal) {
+    const bool tied = value(a) == best;
+    chosen = tied ? a : chosen;
+    ties += static_cast<int>(tied);
+  }
+  if (ties <= 1) return chosen;
+  return greedy_action(legal, value, rng);
+}
+
+// ε-greedy: with probability ε a uniformly random legal action, otherwise a greedy one (ties at
+// random), chosen by greedy_action_branch_free, which returns what greedy_action returns.
 template <class ValueOf>
 Action epsilon_greedy_action(std::span<const Action> legal, double epsilon, const ValueOf& value,
                              Rng& rng) {
   if (epsilon > 0.0 && uniform01(rng) < epsilon && !legal.empty()) {
     return legal[static_cast<std::size_t>(uniform_int(rng, static_cast<int>(legal.size())))];
   }
-  return greedy_action(legal, value, rng);
+  return greedy_action_branch_free(legal, value, rng);
 }
 
 // Is `a` greedy in this state (its value equals the maximum)? Ties count as greedy.
@@ -197,9 +216,9 @@ inline Action greedy_action(const ActionValues& q, State s, const LegalActions& 
 // same action, and the same random numbers drawn, as greedy_action (td_common_test holds them
 // equal on random rows with many ties). With all of four actions the comparisons are a straight
 // line and the unique greedy action is read off as 0·t0 + 1·t1 + 2·t2 + 3·t3 from the 0/1
-// indicators t_a = [Q(s,a) = max]; otherwise one pass counts the tied actions and keeps one with
-// conditional moves. A branch on which action is greedy is mispredicted often, and the episode
-// loop waits on this choice at every step. Ties go to greedy_action.
+// indicators t_a = [Q(s,a) = max]; otherwise the span version above counts the tied actions and
+// keeps one with conditional moves. A branch on which action is greedy is mispredicted often, and
+// the episode loop waits on this choice at every step. Ties go to greedy_action.
 inline Action greedy_action_branch_free(const ActionValues& q, State s, const LegalActions& legal,
                                         Rng& rng) {
   const std::span<const Action> actions = legal(s);
@@ -208,18 +227,10 @@ inline Action greedy_action_branch_free(const ActionValues& q, State s, const Le
     const double best = std::max(std::max(v0, v1), std::max(v2, v3));
     const int t0 = v0 == best, t1 = v1 == best, t2 = v2 == best, t3 = v3 == best;
     if (t0 + t1 + t2 + t3 == 1) return t1 + 2 * t2 + 3 * t3;
-  } else {
-    const double best = max_value(q, s, legal);
-    Action chosen = kNoAction;
-    int ties = 0;
-    for (const Action a : actions) {
-      const bool tied = q(s, a) == best;
-      chosen = tied ? a : chosen;
-      ties += static_cast<int>(tied);
-    }
-    if (ties <= 1) return chosen;
+    return greedy_action(q, s, legal, rng);
   }
-  return greedy_action(q, s, legal, rng);
+  return greedy_action_branch_free(
+      actions, [&](Action a) { return q(s, a); }, rng);
 }
 
 // ε-greedy with respect to Q(s,·): with probability ε a uniformly random legal action, otherwise

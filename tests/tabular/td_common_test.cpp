@@ -147,10 +147,17 @@ TEST(GreedyActionBranchFree, ChoosesAndDrawsExactlyAsTheGreedyAction) {
       for (int draw = 0; draw < 5; ++draw) {
         Rng a = make_rng(1000 * round + 10 * s + draw);
         Rng b = a;
+        Rng c = a;
         const Action plain = greedy_action(q, s, legal, a);
         ASSERT_EQ(greedy_action_branch_free(q, s, legal, b), plain)
             << "round " << round << ", state " << s;
         ASSERT_TRUE(a == b) << "round " << round << ", state " << s;
+        // The version over a span of actions and a value function (Double Q's Q1 + Q2).
+        ASSERT_EQ(greedy_action_branch_free(
+                      legal(s), [&](Action x) { return q(s, x); }, c),
+                  plain)
+            << "round " << round << ", state " << s;
+        ASSERT_TRUE(a == c) << "round " << round << ", state " << s;
         if (legal(s).empty()) {
           EXPECT_EQ(plain, kNoAction);
         } else {
