@@ -6,13 +6,17 @@
 // n = 1 ... 512 (Figure 7.2); TD(λ) on the same walk (Figure 12.6); TD(0) and MC on the 4×4
 // gridworld of Example 4.1, or on any map with --map, beside the exact v_π.
 //
-// Averaged experiments run on --threads threads. Run r of an experiment draws from its own
-// stream derive_seed(seed, experiment), r, and the runs are summed in run order, so the numbers do
-// not depend on the thread count.
+// Each section computes its numbers (the functions of lessons/lesson_td.hpp, at the end of this
+// file) and then prints them. Averaged experiments run on --threads threads. Run r of an
+// experiment draws from its own stream derive_seed(seed, experiment), r, and the runs are summed
+// in run order, so the numbers do not depend on the thread count.
+#include "lessons/lesson_td.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <span>
 #include <string>
@@ -20,6 +24,7 @@
 
 #include <fmt/core.h>
 
+#include "core/errors.hpp"
 #include "core/rng.hpp"
 #include "lessons/cli/blocks.hpp"
 #include "lessons/cli/grid_csv.hpp"
@@ -53,12 +58,13 @@ using rl::Rng;
 using rl::State;
 using rl::cli::mean_of_runs;
 using rl::cli::number;
+using rl::lessons::AlphaSweep;
+using rl::lessons::WalkMethod;
 using rl::mdp::FiniteMdp;
 using rl::mdp::Values;
 using rl::tabular::Update;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kMaxBatchEpisodes = 250;
 
 struct Settings {
   int episodes = 100;        // Example 6.2 and Figure 6.2
@@ -83,21 +89,7 @@ enum Experiment : std::uint64_t {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Helpers
-
-// sqrt of the mean squared error over the non-terminal states (S&B's "RMS error, averaged over
-// states").
-double rms_error(const FiniteMdp& mdp, const Values& v, const Values& truth) {
-  double sum = 0.0;
-  int count = 0;
-  for (State s = 0; s < mdp.num_states(); ++s) {
-    if (mdp.is_terminal(s)) continue;
-    const double e = v(s) - truth(s);
-    sum += e * e;
-    ++count;
-  }
-  return std::sqrt(sum / count);
-}
+// Helpers of the experiments
 
 // The transition of step t of an episode, as the episode loop would pass it to update().
 rl::mdp::Transition step_of(const rl::mdp::Episode& ep, int t) {
@@ -114,19 +106,65 @@ rl::mdp::Episode walk_episode(rl::mdp::MdpEnvironment& env, Rng& rng) {
       env, [](State, Rng&) { return Action{0}; }, rng, 1'000'000);
 }
 
-// α = 0.05, 0.10, ..., 1 (0.1, 0.2, ..., 1 with --quick).
-std::vector<double> alpha_grid(bool quick) {
-  std::vector<double> alphas;
-  const int steps = quick ? 10 : 20;
-  for (int k = 1; k <= steps; ++k) alphas.push_back(static_cast<double>(k) / steps);
-  return alphas;
+// v_π of a random walk (its one action, or the equiprobable policy), by the exact solve.
+Values walk_values(const FiniteMdp& walk, double gamma) {
+  return rl::tabular::evaluate_policy_exact(walk, rl::mdp::TabularPolicy::uniform(walk), gamma);
+}
+
+// The mean RMS error after 0, 1, ..., episodes walks of one learner of Example 6.2 (right),
+// V_0 = 0.5, over `runs` runs drawn from `stream`.
+std::vector<double> rms_curve(const FiniteMdp& walk, const Values& truth, double gamma,
+                              rl::lessons::WalkLearner learner, int runs, int episodes, int threads,
+                              std::uint64_t stream) {
+  const bool td = learner.method == WalkMethod::Td;
+  const int n = walk.num_states();
+  const int points = episodes + 1;
+  return mean_of_runs(runs, points, threads, [&](int r, std::vector<double>& rms) {
+    rl::mdp::MdpEnvironment env(walk);
+    Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
+    rl::tabular::TdZero td0(n, {.alpha = learner.alpha, .gamma = gamma, .initial_value = 0.5});
+    rl::tabular::McPrediction mc(n, {.visits = rl::tabular::Visits::Every,
+                                     .alpha = learner.alpha,
+                                     .gamma = gamma,
+                                     .initial_value = 0.5});
+    rms[0] = rl::lessons::rms_error(walk, td ? td0.v() : mc.v(), truth);
+    for (int e = 1; e < points; ++e) {
+      if (td) {
+        rl::tabular::run_episode(env, td0, rng);
+      } else {
+        rl::tabular::run_episode(env, mc, rng);
+      }
+      rms[static_cast<std::size_t>(e)] = rl::lessons::rms_error(walk, td ? td0.v() : mc.v(), truth);
+    }
+  });
+}
+
+// Mean over the first `episodes` episodes of the RMS at the end of each, for a learner.
+template <class Learner>
+double mean_rms_over_episodes(Learner& learner, rl::mdp::MdpEnvironment& env, Rng& rng,
+                              const FiniteMdp& walk, const Values& truth, int episodes) {
+  double sum = 0.0;
+  for (int e = 0; e < episodes; ++e) {
+    rl::tabular::run_episode(env, learner, rng);
+    sum += rl::lessons::rms_error(walk, learner.v(), truth);
+  }
+  return sum / episodes;
+}
+
+// The marks k of a table or chart: those of `marks` below `last`, then `last`.
+std::vector<int> marks_up_to(std::initializer_list<int> marks, int last) {
+  std::vector<int> shown;
+  for (const int k : marks) {
+    if (k < last) shown.push_back(k);
+  }
+  shown.push_back(last);
+  return shown;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Example 6.2 (left): estimates after 0, 1, 10 and 100 episodes
 
-void print_snapshots(rl::cli::Output& out, const FiniteMdp& walk, const Values& truth,
-                     const Settings& s, double gamma) {
+void print_snapshots(rl::cli::Output& out, const Settings& s, double gamma) {
   out.heading("Example 6.2: TD(0) and constant-alpha MC on the random walk",
               fmt::format("States A-E in a row, start in C, left or right with probability "
                           "1/2; +1 for leaving on the right,\n0 otherwise, gamma = {}. Both start "
@@ -138,68 +176,48 @@ void print_snapshots(rl::cli::Output& out, const FiniteMdp& walk, const Values& 
       "the "
       "episode (6.1)");
 
+  const FiniteMdp walk = rl::mdp::random_walk();
   const int n = walk.num_states();
-  rl::tabular::TdZero td(n, {.alpha = s.alpha, .gamma = gamma, .initial_value = 0.5});
-  rl::tabular::McPrediction mc(n, {.visits = rl::tabular::Visits::Every,
-                                   .alpha = s.alpha,
-                                   .gamma = gamma,
-                                   .initial_value = 0.5});
-  rl::mdp::MdpEnvironment env(walk);
-  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kSnapshots));
   const rl::tabular::TraceLabels labels{.state = [&](State x) { return walk.state_name(x); },
                                         .unicode = out.style().unicode,
                                         .precision = 3};
-
-  std::vector<int> marks;
-  for (const int k : {0, 1, 10, 100}) {
-    if (k < s.episodes) marks.push_back(k);
+  rl::lessons::WalkSnapshotObservers observers;
+  if (out.trace()) {
+    observers.on_episode = [&](int e, const rl::mdp::Episode& ep, std::span<const Update> td,
+                               std::span<const Update> mc) {
+      out.line(fmt::format("episode {} ({} steps)", e, ep.length()));
+      for (const Update& u : td) out.line("  TD(0) " + rl::tabular::format_update(u, labels));
+      for (const Update& u : mc) out.line("  MC    " + rl::tabular::format_update(u, labels));
+    };
   }
-  marks.push_back(s.episodes);
-  std::vector<Values> td_at;
-  std::vector<Values> mc_at;
-  auto snapshot = [&](int k) {
-    td_at.push_back(td.v());
-    mc_at.push_back(mc.v());
-    if (out.options().step) {
+  if (out.options().step) {
+    observers.on_snapshot = [&](int k, const Values& td, const Values& mc) {
       std::string row = fmt::format("  after k = {:>3}   TD:", k);
-      for (State x = 1; x + 1 < n; ++x) row += fmt::format(" {:.3f}", td.v()(x));
+      for (State x = 1; x + 1 < n; ++x) row += fmt::format(" {:.3f}", td(x));
       row += "   MC:";
-      for (State x = 1; x + 1 < n; ++x) row += fmt::format(" {:.3f}", mc.v()(x));
+      for (State x = 1; x + 1 < n; ++x) row += fmt::format(" {:.3f}", mc(x));
       out.line(row);
       out.pause(fmt::format("episode {}", k));
-    }
-  };
-  snapshot(0);
-  for (int e = 1; e <= s.episodes; ++e) {
-    const rl::mdp::Episode ep = walk_episode(env, rng);
-    if (out.trace()) out.line(fmt::format("episode {} ({} steps)", e, ep.length()));
-    for (int t = 0; t < ep.length(); ++t) {
-      const Update u = td.update(step_of(ep, t));
-      if (out.trace()) out.line("  TD(0) " + rl::tabular::format_update(u, labels));
-    }
-    for (const Update& u : mc.update_episode(ep)) {
-      if (out.trace()) out.line("  MC    " + rl::tabular::format_update(u, labels));
-    }
-    if (std::find(marks.begin(), marks.end(), e) != marks.end()) snapshot(e);
+    };
   }
+  const rl::lessons::WalkSnapshots w = rl::lessons::walk_snapshots(
+      {.alpha = s.alpha, .gamma = gamma, .episodes = s.episodes, .seed = out.seed()}, observers);
+  const std::vector<int>& marks = w.episodes;
 
   std::vector<rl::text::Series> series;
-  for (std::size_t m = 0; m < marks.size(); ++m) {
-    const std::string name =
-        marks[m] == 1 ? "after 1 episode" : fmt::format("after {} episodes", marks[m]);
+  auto line_of = [&](const std::string& name, const Values& v) {
     rl::text::Series line{.name = name, .y = {}, .x = {}};
     for (State x = 1; x + 1 < n; ++x) {
       line.x.push_back(x);
-      line.y.push_back(td_at[m](x));
+      line.y.push_back(v(x));
     }
-    series.push_back(std::move(line));
+    return line;
+  };
+  for (std::size_t m = 0; m < marks.size(); ++m) {
+    series.push_back(line_of(
+        marks[m] == 1 ? "after 1 episode" : fmt::format("after {} episodes", marks[m]), w.td[m]));
   }
-  rl::text::Series true_line{.name = "true values", .y = {}, .x = {}};
-  for (State x = 1; x + 1 < n; ++x) {
-    true_line.x.push_back(x);
-    true_line.y.push_back(truth(x));
-  }
-  series.push_back(std::move(true_line));
+  series.push_back(line_of("true values", w.truth));
   std::string after;
   for (std::size_t m = 0; m < marks.size(); ++m) {
     after += fmt::format("{}{}", m == 0 ? "" : (m + 1 == marks.size() ? " and " : ", "), marks[m]);
@@ -218,14 +236,14 @@ void print_snapshots(rl::cli::Output& out, const FiniteMdp& walk, const Values& 
   for (const int k : marks) table.columns.push_back(fmt::format("TD {}", k));
   for (const int k : marks) table.columns.push_back(fmt::format("MC {}", k));
   for (State x = 1; x + 1 < n; ++x) {
-    std::vector<rl::text::Cell> row = {truth(x)};
-    for (const Values& v : td_at) row.emplace_back(v(x));
-    for (const Values& v : mc_at) row.emplace_back(v(x));
+    std::vector<rl::text::Cell> row = {w.truth(x)};
+    for (const Values& v : w.td) row.emplace_back(v(x));
+    for (const Values& v : w.mc) row.emplace_back(v(x));
     table.add_row(walk.state_name(x), std::move(row));
   }
   std::vector<rl::text::Cell> rms = {0.0};
-  for (const Values& v : td_at) rms.emplace_back(rms_error(walk, v, truth));
-  for (const Values& v : mc_at) rms.emplace_back(rms_error(walk, v, truth));
+  for (const Values& v : w.td) rms.emplace_back(rl::lessons::rms_error(walk, v, w.truth));
+  for (const Values& v : w.mc) rms.emplace_back(rl::lessons::rms_error(walk, v, w.truth));
   table.add_row("RMS", std::move(rms));
   out.table(table);
   out.notice(
@@ -239,72 +257,31 @@ void print_snapshots(rl::cli::Output& out, const FiniteMdp& walk, const Values& 
 // ---------------------------------------------------------------------------------------------
 // Example 6.2 (right): RMS error curves
 
-// The mean RMS error after 0, 1, ..., episodes walks of TD(0) (td) or constant-α every-visit MC,
-// V_0 = 0.5, over `runs` runs drawn from `stream`.
-std::vector<double> rms_curve(const FiniteMdp& walk, const Values& truth, double gamma, bool td,
-                              double alpha, int runs, int episodes, int threads,
-                              std::uint64_t stream) {
-  const int n = walk.num_states();
-  const int points = episodes + 1;
-  return mean_of_runs(runs, points, threads, [&](int r, std::vector<double>& rms) {
-    rl::mdp::MdpEnvironment env(walk);
-    Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
-    rl::tabular::TdZero td0(n, {.alpha = alpha, .gamma = gamma, .initial_value = 0.5});
-    rl::tabular::McPrediction mc(n, {.visits = rl::tabular::Visits::Every,
-                                     .alpha = alpha,
-                                     .gamma = gamma,
-                                     .initial_value = 0.5});
-    rms[0] = rms_error(walk, td ? td0.v() : mc.v(), truth);
-    for (int e = 1; e < points; ++e) {
-      if (td) {
-        rl::tabular::run_episode(env, td0, rng);
-      } else {
-        rl::tabular::run_episode(env, mc, rng);
-      }
-      rms[static_cast<std::size_t>(e)] = rms_error(walk, td ? td0.v() : mc.v(), truth);
-    }
-  });
-}
-
-void print_rms_curves(rl::cli::Output& out, const FiniteMdp& walk, const Values& truth,
-                      const Settings& s, double gamma) {
-  struct Method {
-    bool td;
-    double alpha;
-  };
-  const std::vector<Method> methods = {{true, 0.05},  {true, 0.1},   {true, 0.15}, {false, 0.01},
-                                       {false, 0.02}, {false, 0.03}, {false, 0.04}};
+void print_rms_curves(rl::cli::Output& out, const Settings& s, double gamma) {
   out.heading("Example 6.2 (right): RMS error of TD(0) and constant-alpha MC, by episode",
               fmt::format("The same walk; RMS over the 5 states, averaged over {} runs, V_0 = 0.5.",
                           s.runs));
   out.formula(
       "RMS(V) = sqrt( (1/5) sum_s (V(s) - v_pi(s))^2 ),   v_pi from the exact solve (1/6 ... 5/6)");
 
-  const int points = s.episodes + 1;
+  const std::vector<rl::lessons::RmsCurve> curves = rl::lessons::rms_curves({.runs = s.runs,
+                                                                             .episodes = s.episodes,
+                                                                             .gamma = gamma,
+                                                                             .seed = out.seed(),
+                                                                             .threads = s.threads});
   std::vector<rl::text::Series> series;
   rl::text::Table table;
   table.title = fmt::format("RMS error after k episodes, mean of {} runs", s.runs);
   table.row_label_header = "method";
-  std::vector<int> shown;
-  for (const int k : {0, 1, 10, 25, 50, 75, 100}) {
-    if (k < s.episodes) shown.push_back(k);
-  }
-  shown.push_back(s.episodes);
+  const std::vector<int> shown = marks_up_to({0, 1, 10, 25, 50, 75, 100}, s.episodes);
   for (const int k : shown) table.columns.push_back(fmt::format("k = {}", k));
-
-  for (std::size_t m = 0; m < methods.size(); ++m) {
-    const Method method = methods[m];
-    const std::vector<double> curve =
-        rms_curve(walk, truth, gamma, method.td, method.alpha, s.runs, s.episodes, s.threads,
-                  rl::derive_seed(out.seed(), kRmsCurves + m));
-    const std::string name =
-        fmt::format("{} alpha={}", method.td ? "TD" : "MC", number(method.alpha));
-    rl::text::Series line{.name = name, .y = curve, .x = {}};
-    for (int e = 0; e < points; ++e) line.x.push_back(e);
+  for (const rl::lessons::RmsCurve& curve : curves) {
+    rl::text::Series line{.name = curve.name, .y = curve.rms, .x = {}};
+    for (std::size_t e = 0; e < curve.rms.size(); ++e) line.x.push_back(static_cast<double>(e));
     series.push_back(std::move(line));
     std::vector<rl::text::Cell> row;
-    for (const int k : shown) row.emplace_back(curve[static_cast<std::size_t>(k)]);
-    table.add_row(name, std::move(row));
+    for (const int k : shown) row.emplace_back(curve.rms[static_cast<std::size_t>(k)]);
+    table.add_row(curve.name, std::move(row));
   }
   out.chart(series, {.title = "Empirical RMS error, averaged over states and runs (S&B Example "
                               "6.2, right)",
@@ -322,58 +299,27 @@ void print_rms_curves(rl::cli::Output& out, const FiniteMdp& walk, const Values&
 // ---------------------------------------------------------------------------------------------
 // Figure 6.2: batch training
 
-void print_batch(rl::cli::Output& out, const FiniteMdp& walk, const Values& truth,
-                 const Settings& s, double gamma) {
-  // The cost of batch training grows with the square of the number of episodes (each solve
-  // takes about 1/α sweeps, and α must shrink as the batch grows), so the figure stops at 250.
-  const int points = std::min(s.episodes, kMaxBatchEpisodes);
-  // α·N(s) must stay below 1 for the sweeps to converge; C is visited about 3 times an episode.
-  const double alpha = std::min(0.001, 1.0 / (10.0 * points));
-  const double theta = 1e-6;
+void print_batch(rl::cli::Output& out, const Settings& s, double gamma) {
+  const rl::lessons::BatchFigure b = rl::lessons::batch_figure({.runs = s.runs,
+                                                                .episodes = s.episodes,
+                                                                .gamma = gamma,
+                                                                .seed = out.seed(),
+                                                                .threads = s.threads});
+  const int points = static_cast<int>(b.td_rms.size());
   out.heading("Figure 6.2: batch TD(0) and batch MC on the random walk",
               fmt::format("After each episode, all episodes so far are presented again and again "
                           "(alpha = {}) until no value\nchanges by {} or more in a sweep. RMS over "
                           "the 5 states, {} episodes, mean of {} runs.",
-                          number(alpha), number(theta), points, s.runs));
+                          number(b.alpha), number(b.theta), points, s.runs));
   out.formula(
       "Delta V(S_t) += alpha [ target_t - V(S_t) ] for every step t of the batch, then "
       "V <- V + Delta V\n    target_t = R_{t+1} + gamma V(S_{t+1}) (batch TD)  or  G_t (batch MC)");
 
-  const int n = walk.num_states();
-
-  const std::uint64_t stream = rl::derive_seed(out.seed(), kBatch);
-  // Per run: RMS of batch TD after each episode, then RMS of batch MC, then the sweeps made.
-  const std::vector<double> result =
-      mean_of_runs(s.runs, 2 * points + 2, s.threads, [&](int r, std::vector<double>& res) {
-        rl::mdp::MdpEnvironment env(walk);
-        Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
-        rl::tabular::BatchPrediction td(n, {.method = rl::tabular::BatchMethod::Td,
-                                            .alpha = alpha,
-                                            .gamma = gamma,
-                                            .theta = theta,
-                                            .initial_value = 0.5});
-        rl::tabular::BatchPrediction mc(n, {.method = rl::tabular::BatchMethod::MonteCarlo,
-                                            .alpha = alpha,
-                                            .gamma = gamma,
-                                            .theta = theta,
-                                            .initial_value = 0.5});
-        for (int e = 0; e < points; ++e) {
-          const rl::mdp::Episode ep = walk_episode(env, rng);
-          td.add_episode(ep);
-          mc.add_episode(ep);
-          res[2 * static_cast<std::size_t>(points)] += td.solve().sweeps;
-          res[2 * static_cast<std::size_t>(points) + 1] += mc.solve().sweeps;
-          res[static_cast<std::size_t>(e)] = rms_error(walk, td.v(), truth);
-          res[static_cast<std::size_t>(points + e)] = rms_error(walk, mc.v(), truth);
-        }
-      });
-  rl::text::Series td_line{.name = "batch TD", .y = {}, .x = {}};
-  rl::text::Series mc_line{.name = "batch MC", .y = {}, .x = {}};
+  rl::text::Series td_line{.name = "batch TD", .y = b.td_rms, .x = {}};
+  rl::text::Series mc_line{.name = "batch MC", .y = b.mc_rms, .x = {}};
   for (int e = 0; e < points; ++e) {
     td_line.x.push_back(e + 1);
-    td_line.y.push_back(result[static_cast<std::size_t>(e)]);
     mc_line.x.push_back(e + 1);
-    mc_line.y.push_back(result[static_cast<std::size_t>(points + e)]);
   }
   out.chart({td_line, mc_line},
             {.title = "Batch training: RMS error averaged over states and runs (S&B Figure 6.2)",
@@ -383,11 +329,7 @@ void print_batch(rl::cli::Output& out, const FiniteMdp& walk, const Values& trut
   rl::text::Table table;
   table.title = "Batch training: RMS error after k episodes";
   table.row_label_header = "method";
-  std::vector<int> shown;
-  for (const int k : {1, 10, 25, 50, 75}) {
-    if (k < points) shown.push_back(k);
-  }
-  shown.push_back(points);
+  const std::vector<int> shown = marks_up_to({1, 10, 25, 50, 75}, points);
   for (const int k : shown) table.columns.push_back(fmt::format("k = {}", k));
   table.columns.push_back("sweeps/episode");
   table.precision.assign(shown.size(), 3);
@@ -395,9 +337,9 @@ void print_batch(rl::cli::Output& out, const FiniteMdp& walk, const Values& trut
   for (const bool is_td : {true, false}) {
     std::vector<rl::text::Cell> row;
     for (const int k : shown) {
-      row.emplace_back(result[static_cast<std::size_t>((is_td ? 0 : points) + k - 1)]);
+      row.emplace_back((is_td ? b.td_rms : b.mc_rms)[static_cast<std::size_t>(k - 1)]);
     }
-    row.emplace_back(result[2 * static_cast<std::size_t>(points) + (is_td ? 0 : 1)] / points);
+    row.emplace_back(is_td ? b.td_sweeps : b.mc_sweeps);
     table.add_row(is_td ? "batch TD" : "batch MC", std::move(row));
   }
   out.table(table);
@@ -411,19 +353,7 @@ void print_batch(rl::cli::Output& out, const FiniteMdp& walk, const Values& trut
 }
 
 // ---------------------------------------------------------------------------------------------
-// Figure 7.2: n-step TD on the 19-state walk
-
-// Mean over the first `episodes` episodes of the RMS at the end of each, for a learner.
-template <class Learner>
-double mean_rms_over_episodes(Learner& learner, rl::mdp::MdpEnvironment& env, Rng& rng,
-                              const FiniteMdp& walk, const Values& truth, int episodes) {
-  double sum = 0.0;
-  for (int e = 0; e < episodes; ++e) {
-    rl::tabular::run_episode(env, learner, rng);
-    sum += rms_error(walk, learner.v(), truth);
-  }
-  return sum / episodes;
-}
+// Figures 7.2 and 12.6 on the 19-state walk
 
 // An RMS error for a table; estimates that blew up (a step size too large for the method) are
 // shown as "> 10" rather than as 30-digit numbers.
@@ -432,17 +362,11 @@ rl::text::Cell rms_cell(double rms) {
   return std::string("> 10");  // NaN too: inf − inf after an overflow
 }
 
-struct Sweep {
-  std::vector<double> alphas;
-  std::vector<std::vector<double>> rms;  // [parameter][alpha]
-};
-
-void print_parameter_chart(rl::cli::Output& out, const Sweep& sweep,
-                           const std::vector<std::string>& names, const std::string& title,
+void print_parameter_chart(rl::cli::Output& out, const AlphaSweep& sweep, const std::string& title,
                            const std::string& table_title) {
   std::vector<rl::text::Series> series;
-  for (std::size_t p = 0; p < names.size(); ++p) {
-    series.push_back({.name = names[p], .y = sweep.rms[p], .x = sweep.alphas});
+  for (std::size_t p = 0; p < sweep.names.size(); ++p) {
+    series.push_back({.name = sweep.names[p], .y = sweep.rms[p], .x = sweep.alphas});
   }
   out.chart(series, {.title = title,
                      .x_label = "alpha",
@@ -453,49 +377,35 @@ void print_parameter_chart(rl::cli::Output& out, const Sweep& sweep,
   rl::text::Table table;
   table.title = table_title + " (> 10: the estimates blew up)";
   table.row_label_header = "alpha";
-  table.columns = names;
+  table.columns = sweep.names;
   for (std::size_t a = 0; a < sweep.alphas.size(); ++a) {
     std::vector<rl::text::Cell> row;
-    for (std::size_t p = 0; p < names.size(); ++p) row.push_back(rms_cell(sweep.rms[p][a]));
+    for (std::size_t p = 0; p < sweep.names.size(); ++p) row.push_back(rms_cell(sweep.rms[p][a]));
     table.add_row(number(sweep.alphas[a]), std::move(row));
   }
   out.table(table);
 }
 
-void print_n_step(rl::cli::Output& out, const FiniteMdp& walk19, const Values& truth,
-                  const Settings& s, double gamma) {
-  constexpr int kEpisodes = 10;
+// α = 0.05, 0.10, ..., 1 (0.1, 0.2, ..., 1 with --quick).
+std::vector<double> lesson_alphas(const rl::cli::Output& out) {
+  return rl::lessons::alpha_grid(out.quick() ? 10 : 20);
+}
+
+void print_n_step(rl::cli::Output& out, const Settings& s, double gamma) {
+  const rl::lessons::NStepSettings settings{.alphas = lesson_alphas(out),
+                                            .runs = s.runs,
+                                            .gamma = gamma,
+                                            .seed = out.seed(),
+                                            .threads = s.threads};
   out.heading("Figure 7.2: n-step TD on the 19-state random walk",
               fmt::format("19 states, start in the middle, -1 for leaving on the left, +1 on the "
                           "right: v(i) = i/10 - 1.\nV_0 = 0. RMS over the states after each of "
                           "the first {} episodes, averaged over them and {} runs.",
-                          kEpisodes, s.runs));
+                          settings.episodes, s.runs));
   out.formula(
       "G_{t:t+n} = R_{t+1} + gamma R_{t+2} + ... + gamma^{n-1} R_{t+n} + gamma^n V(S_{t+n})   "
       "(7.1)\n    V(S_t) <- V(S_t) + alpha [ G_{t:t+n} - V(S_t) ]   (7.2)");
-
-  const std::vector<int> ns = {1, 2, 4, 8, 16, 32, 64, 128, 256, 512};
-  Sweep sweep{.alphas = alpha_grid(out.quick()), .rms = {}};
-  const int n_states = walk19.num_states();
-  const int num_alphas = static_cast<int>(sweep.alphas.size());
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < ns.size(); ++i) {
-    const int n = ns[i];
-    const std::uint64_t stream = rl::derive_seed(out.seed(), kNStep + i);
-    sweep.rms.push_back(
-        mean_of_runs(s.runs, num_alphas, s.threads, [&](int r, std::vector<double>& res) {
-          rl::mdp::MdpEnvironment env(walk19);
-          for (int a = 0; a < num_alphas; ++a) {
-            Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
-                                   static_cast<std::uint64_t>(r));
-            rl::tabular::NStepTd td(n_states, {.n = n, .alpha = sweep.alphas[a], .gamma = gamma});
-            res[static_cast<std::size_t>(a)] =
-                mean_rms_over_episodes(td, env, rng, walk19, truth, kEpisodes);
-          }
-        }));
-    names.push_back(fmt::format("n={}", n));
-  }
-  print_parameter_chart(out, sweep, names,
+  print_parameter_chart(out, rl::lessons::n_step_figure(settings),
                         "n-step TD: average RMS error over the first 10 episodes (S&B Figure 7.2)",
                         "n-step TD: mean RMS, first 10 episodes");
   out.pause("Figure 7.2");
@@ -506,12 +416,7 @@ void print_n_step(rl::cli::Output& out, const FiniteMdp& walk19, const Values& t
       "around 0.4 gives about the lowest error, as in the book.");
 }
 
-// ---------------------------------------------------------------------------------------------
-// TD(λ) on the 19-state walk (Figure 12.6)
-
-void print_td_lambda(rl::cli::Output& out, const FiniteMdp& walk19, const Values& truth,
-                     const Settings& s, double gamma) {
-  constexpr int kEpisodes = 10;
+void print_td_lambda(rl::cli::Output& out, const Settings& s, double gamma) {
   out.heading("Figure 12.6: TD(lambda) on the 19-state random walk",
               "The same walk and measure as Figure 7.2, with eligibility traces instead of "
               "n-step returns.");
@@ -519,41 +424,13 @@ void print_td_lambda(rl::cli::Output& out, const FiniteMdp& walk19, const Values
       "z <- gamma lambda z, then z(S_t) <- z(S_t) + 1 (accumulating) or 1 (replacing)   (12.5)\n"
       "    delta = R_{t+1} + gamma V(S_{t+1}) - V(S_t)   (12.6)\n"
       "    V(s) <- V(s) + alpha delta z(s)   for every state s   (12.7)");
-
-  const std::vector<double> lambdas = {0.0, 0.4, 0.8, 0.9, 0.95, 0.975, 0.99, 1.0};
-  const std::vector<double> alphas = alpha_grid(out.quick());
-  const int num_alphas = static_cast<int>(alphas.size());
-  const int n_states = walk19.num_states();
-  Sweep accumulating{.alphas = alphas, .rms = {}};
-  Sweep replacing{.alphas = alphas, .rms = {}};
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < lambdas.size(); ++i) {
-    const std::uint64_t stream = rl::derive_seed(out.seed(), kLambda + i);
-    // Per run: the RMS of every α with accumulating traces, then with replacing traces. Both
-    // kinds see the same episodes (the walk does not depend on the learner).
-    const std::vector<double> both =
-        mean_of_runs(s.runs, 2 * num_alphas, s.threads, [&](int r, std::vector<double>& res) {
-          rl::mdp::MdpEnvironment env(walk19);
-          for (int k = 0; k < 2; ++k) {
-            for (int a = 0; a < num_alphas; ++a) {
-              Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
-                                     static_cast<std::uint64_t>(r));
-              rl::tabular::TdLambda td(n_states,
-                                       {.lambda = lambdas[i],
-                                        .alpha = alphas[static_cast<std::size_t>(a)],
-                                        .gamma = gamma,
-                                        .traces = k == 0 ? rl::tabular::TraceKind::Accumulating
-                                                         : rl::tabular::TraceKind::Replacing});
-              res[static_cast<std::size_t>(k * num_alphas + a)] =
-                  mean_rms_over_episodes(td, env, rng, walk19, truth, kEpisodes);
-            }
-          }
-        });
-    accumulating.rms.emplace_back(both.begin(), both.begin() + num_alphas);
-    replacing.rms.emplace_back(both.begin() + num_alphas, both.end());
-    names.push_back(fmt::format("l={}", number(lambdas[i])));
-  }
-  print_parameter_chart(out, accumulating, names,
+  const rl::lessons::LambdaSettings settings{.alphas = lesson_alphas(out),
+                                             .runs = s.runs,
+                                             .gamma = gamma,
+                                             .seed = out.seed(),
+                                             .threads = s.threads};
+  const rl::lessons::LambdaFigure f = rl::lessons::td_lambda_figure(settings);
+  print_parameter_chart(out, f.accumulating,
                         "TD(lambda), accumulating traces: average RMS error over the first 10 "
                         "episodes (S&B Figure 12.6)",
                         "TD(lambda), accumulating traces: mean RMS, first 10 episodes");
@@ -563,15 +440,13 @@ void print_td_lambda(rl::cli::Output& out, const FiniteMdp& walk19, const Values
   best.row_label_header = "lambda";
   best.columns = {"accumulating: alpha", "RMS", "replacing: alpha", "RMS"};
   best.precision = {2, 3, 2, 3};
+  const std::vector<double>& lambdas = settings.lambdas;
   for (std::size_t i = 0; i < lambdas.size(); ++i) {
     std::vector<rl::text::Cell> row;
-    for (const Sweep* sweep : {&accumulating, &replacing}) {
-      std::size_t arg = 0;
-      for (std::size_t a = 1; a < alphas.size(); ++a) {
-        if (sweep->rms[i][a] < sweep->rms[i][arg]) arg = a;
-      }
-      row.emplace_back(alphas[arg]);
-      row.emplace_back(sweep->rms[i][arg]);
+    for (const AlphaSweep* sweep : {&f.accumulating, &f.replacing}) {
+      const auto [alpha, rms] = sweep->best(i);
+      row.emplace_back(alpha);
+      row.emplace_back(rms);
     }
     best.add_row(number(lambdas[i]), std::move(row));
   }
@@ -588,90 +463,20 @@ void print_td_lambda(rl::cli::Output& out, const FiniteMdp& walk19, const Values
 // ---------------------------------------------------------------------------------------------
 // TD(0) and MC on a gridworld (Example 4.1, or --map)
 
-struct GridProblem {
-  FiniteMdp mdp;
-  rl::mdp::TabularPolicy policy{0, 0};
-  Values truth;
-  double gamma = 1.0;
-  std::string policy_name;
-};
-
-// ε-greedy with respect to q*: ε/|A(s)| on every legal action, 1 − ε shared by the optimal ones.
-rl::mdp::TabularPolicy epsilon_greedy_on_optimal(const FiniteMdp& mdp, double gamma,
-                                                 double epsilon) {
-  const rl::tabular::QValueIterationResult vi =
-      rl::tabular::q_value_iteration(mdp, {.gamma = gamma, .theta = 1e-10});
-  if (!vi.converged) {
-    throw rl::InvalidOption(fmt::format(
-        "--epsilon {}: value iteration on {} did not converge with gamma = {}, so there is no "
-        "optimal policy to be epsilon-greedy about; use --epsilon 1 (the random policy) or a "
-        "gamma below 1",
-        epsilon, mdp.name(), gamma));
-  }
-  rl::mdp::TabularPolicy pi(mdp.num_states(), mdp.num_actions());
-  for (State s = 0; s < mdp.num_states(); ++s) {
-    const std::span<const Action> legal = mdp.legal_actions(s);
-    const std::span<const Action> best = vi.optimal_actions[s];
-    for (const Action a : legal) pi.set(s, a, epsilon / static_cast<double>(legal.size()));
-    for (const Action a : best) {
-      pi.set(s, a, pi.prob(s, a) + (1.0 - epsilon) / static_cast<double>(best.size()));
-    }
-  }
-  return pi;
-}
-
-GridProblem make_grid_problem(const Settings& s) {
-  GridProblem p{.mdp = s.map_file.empty()
-                           ? rl::mdp::small_gridworld_4_1()
-                           : rl::mdp::build_gridworld(rl::mdp::load_gridworld_map(s.map_file)),
-                .policy = {0, 0},
-                .truth = {},
-                .gamma = 1.0,
-                .policy_name = {}};
-  p.gamma = std::isnan(s.gamma) ? p.mdp.gamma() : s.gamma;
-  if (s.epsilon >= 1.0) {
-    p.policy = rl::mdp::TabularPolicy::uniform(p.mdp);
-    p.policy_name = "The equiprobable random policy";
-  } else {
-    p.policy = epsilon_greedy_on_optimal(p.mdp, p.gamma, s.epsilon);
-    p.policy_name = fmt::format("The {}-greedy policy on q*", number(s.epsilon));
-  }
-  // Throws InvalidModel (exit 2) when the policy never terminates from some state with γ = 1.
-  p.truth = rl::tabular::evaluate_policy_exact(p.mdp, p.policy, p.gamma);
-  return p;
-}
-
-void print_grid(rl::cli::Output& out, const GridProblem& p, const Settings& s) {
-  const int episodes = s.grid_episodes;
-  constexpr int kMaxSteps = 10000;
+void print_grid(rl::cli::Output& out, const rl::lessons::GridProblem& p, const Settings& s) {
+  const rl::lessons::GridSettings settings{
+      .episodes = s.grid_episodes, .alpha = s.grid_alpha, .seed = out.seed()};
   out.heading(
       fmt::format("TD(0) and Monte Carlo on {}", p.mdp.name()),
       fmt::format("{}, gamma = {}: {} episodes of at most {} steps each, V_0 = 0.\nTD(0) "
                   "with alpha = {}, first-visit MC with sample averages (alpha = 1/N), and the "
                   "exact v_pi.",
-                  p.policy_name, number(p.gamma), episodes, kMaxSteps, number(s.grid_alpha)));
+                  p.policy_name, number(p.gamma), settings.episodes, settings.max_steps,
+                  number(settings.alpha)));
   out.formula(
       "exact:  v_pi = (I - gamma P_pi)^{-1} r_pi   (eq. 4.4 as a linear system)\n"
       "    TD(0):  V(S) <- V(S) + alpha [ R + gamma V(S') - V(S) ]   (6.2)");
-
-  rl::tabular::TdZero td(p.policy, {.alpha = s.grid_alpha, .gamma = p.gamma});
-  rl::tabular::McPrediction mc(p.policy, {.visits = rl::tabular::Visits::First,
-                                          .alpha = rl::tabular::StepSize::inverse_count(),
-                                          .gamma = p.gamma});
-  rl::mdp::MdpEnvironment env(p.mdp);
-  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kGrid));
-  std::vector<bool> visited(static_cast<std::size_t>(p.mdp.num_states()), false);
-  int truncated = 0;
-  for (int e = 0; e < episodes; ++e) {
-    const rl::mdp::Episode ep = rl::mdp::run_episode(
-        env, [&](State x, Rng& r) { return p.policy.sample(x, r); }, rng, kMaxSteps);
-    for (int t = 0; t < ep.length(); ++t) {
-      td.update(step_of(ep, t));
-      visited[static_cast<std::size_t>(ep.states[static_cast<std::size_t>(t)])] = true;
-    }
-    mc.update_episode(ep);
-    if (!ep.terminated) ++truncated;
-  }
+  const rl::lessons::GridPrediction g = rl::lessons::grid_prediction(p, settings);
 
   // A wide map drops decimals, then shows the values in units of 10, 100, ... until a row fits
   // 100 columns.
@@ -683,16 +488,8 @@ void print_grid(rl::cli::Output& out, const GridProblem& p, const Settings& s) {
     return rl::text::render_value_grid(shape, rl::cli::values_on_grid(p.mdp, v / unit),
                                        {.title = title, .precision = precision}, out.style());
   };
-  auto widest_line = [](const std::string& block) {
-    int widest = 0;
-    for (std::size_t at = 0, nl; at < block.size(); at = nl + 1) {
-      nl = block.find('\n', at);
-      if (nl == std::string::npos) nl = block.size();
-      widest = std::max(widest, rl::text::display_width(block.substr(at, nl - at)));
-    }
-    return widest;
-  };
-  while (widest_line(render(p.truth, "")) > 100 && (precision > 0 || largest / unit >= 10.0)) {
+  while (rl::cli::block_width(render(p.truth, "")) > 100 &&
+         (precision > 0 || largest / unit >= 10.0)) {
     if (precision > 0) {
       --precision;
     } else {
@@ -710,21 +507,20 @@ void print_grid(rl::cli::Output& out, const GridProblem& p, const Settings& s) {
   auto max_error = [&](const Values& v) {
     double worst = 0.0;
     for (State x = 0; x < p.mdp.num_states(); ++x) {
-      if (visited[static_cast<std::size_t>(x)]) {
+      if (g.visited[static_cast<std::size_t>(x)]) {
         worst = std::max(worst, std::abs(v(x) - p.truth(x)));
       }
     }
     return worst;
   };
-  rl::cli::print_blocks(
-      out,
-      {grid(p.truth, "exact v_pi", ""),
-       grid(td.v(), "TD(0)", fmt::format(", max error {:.2f}", max_error(td.v()))),
-       grid(mc.v(), "MC", fmt::format(", max error {:.2f}", max_error(mc.v())))},
-      {.gap = 4});
+  rl::cli::print_blocks(out,
+                        {grid(p.truth, "exact v_pi", ""),
+                         grid(g.td, "TD(0)", fmt::format(", max error {:.2f}", max_error(g.td))),
+                         grid(g.mc, "MC", fmt::format(", max error {:.2f}", max_error(g.mc)))},
+                        {.gap = 4});
   int unvisited = 0;
   for (State x = 0; x < p.mdp.num_states(); ++x) {
-    if (!p.mdp.is_terminal(x) && !visited[static_cast<std::size_t>(x)]) ++unvisited;
+    if (!p.mdp.is_terminal(x) && !g.visited[static_cast<std::size_t>(x)]) ++unvisited;
   }
   if (unvisited > 0) {
     out.line(fmt::format(
@@ -732,11 +528,11 @@ void print_grid(rl::cli::Output& out, const GridProblem& p, const Settings& s) {
         "max errors.",
         unvisited));
   }
-  if (truncated > 0) {
+  if (g.truncated > 0) {
     out.line(
         fmt::format("  {} episodes hit the {}-step limit: MC drops them (no complete "
                     "return); TD(0) uses them.",
-                    truncated, kMaxSteps));
+                    g.truncated, settings.max_steps));
   }
   out.line();
   out.notice(
@@ -770,39 +566,39 @@ int run_lesson_td(int argc, char** argv) {
   if (out.quick()) s.runs = std::min(s.runs, 10);
 
   // Build and check everything before printing anything.
-  const FiniteMdp walk = rl::mdp::random_walk();
-  const FiniteMdp walk19 = rl::mdp::random_walk_19();
-  const double gamma = std::isnan(s.gamma) ? walk.gamma() : s.gamma;
-  const Values truth =
-      rl::tabular::evaluate_policy_exact(walk, rl::mdp::TabularPolicy::uniform(walk), gamma);
-  const Values truth19 =
-      rl::tabular::evaluate_policy_exact(walk19, rl::mdp::TabularPolicy::uniform(walk19), gamma);
-  const GridProblem grid = make_grid_problem(s);
+  const double gamma = std::isnan(s.gamma) ? rl::mdp::random_walk().gamma() : s.gamma;
+  const FiniteMdp grid_mdp =
+      s.map_file.empty() ? rl::mdp::small_gridworld_4_1()
+                         : rl::mdp::build_gridworld(rl::mdp::load_gridworld_map(s.map_file));
+  const rl::lessons::GridProblem grid = rl::lessons::grid_problem(
+      grid_mdp, std::isnan(s.gamma) ? grid_mdp.gamma() : s.gamma, s.epsilon);
 
   out.heading("Temporal-difference prediction (Sutton & Barto, chapters 6, 7 and 12)",
               "Learning v_pi from sampled episodes: bootstrapping (TD) against complete returns "
               "(Monte Carlo)");
-  print_snapshots(out, walk, truth, s, gamma);
-  print_rms_curves(out, walk, truth, s, gamma);
-  print_batch(out, walk, truth, s, gamma);
-  print_n_step(out, walk19, truth19, s, gamma);
-  print_td_lambda(out, walk19, truth19, s, gamma);
+  print_snapshots(out, s, gamma);
+  print_rms_curves(out, s, gamma);
+  print_batch(out, s, gamma);
+  print_n_step(out, s, gamma);
+  print_td_lambda(out, s, gamma);
   print_grid(out, grid, s);
   return 0;
 }
 
-// The tour's picture: Example 6.2's RMS error curves of TD(0) and constant-α MC, 100 runs.
+// The tour's picture: Example 6.2's RMS error curves of TD(0) and constant-α MC, 100 runs (the
+// same numbers as the lesson's TD alpha=0.1 and MC alpha=0.02 curves).
 void preview_td(rl::cli::Output& out) {
   const FiniteMdp walk = rl::mdp::random_walk();
-  const Values truth =
-      rl::tabular::evaluate_policy_exact(walk, rl::mdp::TabularPolicy::uniform(walk), 1.0);
+  const Values truth = walk_values(walk, 1.0);
   std::vector<rl::text::Series> series;
   for (const bool td : {true, false}) {
-    const double alpha = td ? 0.1 : 0.02;
-    rl::text::Series line{.name = fmt::format("{} alpha={}", td ? "TD(0)" : "MC", number(alpha)),
-                          .y = rms_curve(walk, truth, 1.0, td, alpha, 100, 100, 2,
-                                         rl::derive_seed(out.seed(), kRmsCurves + (td ? 1 : 4))),
-                          .x = {}};
+    const rl::lessons::WalkLearner learner{.method = td ? WalkMethod::Td : WalkMethod::Mc,
+                                           .alpha = td ? 0.1 : 0.02};
+    rl::text::Series line{
+        .name = fmt::format("{} alpha={}", td ? "TD(0)" : "MC", number(learner.alpha)),
+        .y = rms_curve(walk, truth, 1.0, learner, 100, 100, 2,
+                       rl::derive_seed(out.seed(), kRmsCurves + (td ? 1 : 4))),
+        .x = {}};
     for (std::size_t e = 0; e < line.y.size(); ++e) line.x.push_back(static_cast<double>(e));
     series.push_back(std::move(line));
   }
@@ -824,4 +620,259 @@ const rl::cli::Registrar registrar{
      .order = 30,
      .preview = preview_td}};
 
+// ε-greedy with respect to q*: ε/|A(s)| on every legal action, 1 − ε shared by the optimal ones.
+rl::mdp::TabularPolicy epsilon_greedy_on_optimal(const FiniteMdp& mdp, double gamma,
+                                                 double epsilon) {
+  const rl::tabular::QValueIterationResult vi =
+      rl::tabular::q_value_iteration(mdp, {.gamma = gamma, .theta = 1e-10});
+  if (!vi.converged) {
+    throw rl::InvalidOption(fmt::format(
+        "--epsilon {}: value iteration on {} did not converge with gamma = {}, so there is no "
+        "optimal policy to be epsilon-greedy about; use --epsilon 1 (the random policy) or a "
+        "gamma below 1",
+        epsilon, mdp.name(), gamma));
+  }
+  rl::mdp::TabularPolicy pi(mdp.num_states(), mdp.num_actions());
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    const std::span<const Action> legal = mdp.legal_actions(s);
+    const std::span<const Action> best = vi.optimal_actions[s];
+    for (const Action a : legal) pi.set(s, a, epsilon / static_cast<double>(legal.size()));
+    for (const Action a : best) {
+      pi.set(s, a, pi.prob(s, a) + (1.0 - epsilon) / static_cast<double>(best.size()));
+    }
+  }
+  return pi;
+}
+
 }  // namespace
+
+namespace rl::lessons {
+
+double rms_error(const FiniteMdp& mdp, const Values& v, const Values& truth) {
+  double sum = 0.0;
+  int count = 0;
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    if (mdp.is_terminal(s)) continue;
+    const double e = v(s) - truth(s);
+    sum += e * e;
+    ++count;
+  }
+  return std::sqrt(sum / count);
+}
+
+WalkSnapshots walk_snapshots(const WalkSnapshotSettings& settings,
+                             const WalkSnapshotObservers& observers) {
+  const FiniteMdp walk = rl::mdp::random_walk();
+  const int n = walk.num_states();
+  WalkSnapshots w;
+  w.truth = walk_values(walk, settings.gamma);
+  w.episodes = marks_up_to({0, 1, 10, 100}, settings.episodes);
+  // Both start from V = 0.5, as in the book.
+  rl::tabular::TdZero td(n,
+                         {.alpha = settings.alpha, .gamma = settings.gamma, .initial_value = 0.5});
+  rl::tabular::McPrediction mc(n, {.visits = rl::tabular::Visits::Every,
+                                   .alpha = settings.alpha,
+                                   .gamma = settings.gamma,
+                                   .initial_value = 0.5});
+  rl::mdp::MdpEnvironment env(walk);
+  Rng rng = rl::make_rng(rl::derive_seed(settings.seed, kSnapshots));
+  auto snapshot = [&](int k) {
+    w.td.push_back(td.v());
+    w.mc.push_back(mc.v());
+    if (observers.on_snapshot) observers.on_snapshot(k, td.v(), mc.v());
+  };
+  snapshot(0);
+  std::vector<Update> td_updates;
+  for (int e = 1; e <= settings.episodes; ++e) {
+    const rl::mdp::Episode ep = walk_episode(env, rng);
+    // TD(0) after each step (6.2), MC at the end of the episode (6.1).
+    td_updates.clear();
+    for (int t = 0; t < ep.length(); ++t) td_updates.push_back(td.update(step_of(ep, t)));
+    const std::span<const Update> mc_updates = mc.update_episode(ep);
+    if (observers.on_episode) observers.on_episode(e, ep, td_updates, mc_updates);
+    if (std::find(w.episodes.begin(), w.episodes.end(), e) != w.episodes.end()) snapshot(e);
+  }
+  return w;
+}
+
+std::vector<RmsCurve> rms_curves(const RmsCurveSettings& settings) {
+  const FiniteMdp walk = rl::mdp::random_walk();
+  const Values truth = walk_values(walk, settings.gamma);
+  std::vector<RmsCurve> curves;
+  for (std::size_t i = 0; i < settings.learners.size(); ++i) {
+    const WalkLearner learner = settings.learners[i];
+    curves.push_back(
+        {.name = fmt::format("{} alpha={}", learner.method == WalkMethod::Td ? "TD" : "MC",
+                             number(learner.alpha)),
+         .learner = learner,
+         .rms = rms_curve(walk, truth, settings.gamma, learner, settings.runs, settings.episodes,
+                          settings.threads, rl::derive_seed(settings.seed, kRmsCurves + i))});
+  }
+  return curves;
+}
+
+BatchFigure batch_figure(const BatchSettings& settings) {
+  const FiniteMdp walk = rl::mdp::random_walk();
+  const Values truth = walk_values(walk, settings.gamma);
+  const int n = walk.num_states();
+  // The cost of batch training grows with the square of the number of episodes (each solve
+  // takes about 1/α sweeps, and α must shrink as the batch grows), so the figure stops at 250.
+  const int points = std::min(settings.episodes, kMaxBatchEpisodes);
+  BatchFigure b;
+  // α·N(s) must stay below 1 for the sweeps to converge; C is visited about 3 times an episode.
+  b.alpha = std::min(0.001, 1.0 / (10.0 * points));
+  const std::uint64_t stream = rl::derive_seed(settings.seed, kBatch);
+  // Per run: RMS of batch TD after each episode, then RMS of batch MC, then the sweeps made.
+  const std::vector<double> result = mean_of_runs(
+      settings.runs, 2 * points + 2, settings.threads, [&](int r, std::vector<double>& res) {
+        rl::mdp::MdpEnvironment env(walk);
+        Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(r));
+        rl::tabular::BatchPrediction td(n, {.method = rl::tabular::BatchMethod::Td,
+                                            .alpha = b.alpha,
+                                            .gamma = settings.gamma,
+                                            .theta = b.theta,
+                                            .initial_value = 0.5});
+        rl::tabular::BatchPrediction mc(n, {.method = rl::tabular::BatchMethod::MonteCarlo,
+                                            .alpha = b.alpha,
+                                            .gamma = settings.gamma,
+                                            .theta = b.theta,
+                                            .initial_value = 0.5});
+        for (int e = 0; e < points; ++e) {
+          const rl::mdp::Episode ep = walk_episode(env, rng);
+          td.add_episode(ep);
+          mc.add_episode(ep);
+          res[2 * static_cast<std::size_t>(points)] += td.solve().sweeps;
+          res[2 * static_cast<std::size_t>(points) + 1] += mc.solve().sweeps;
+          res[static_cast<std::size_t>(e)] = rms_error(walk, td.v(), truth);
+          res[static_cast<std::size_t>(points + e)] = rms_error(walk, mc.v(), truth);
+        }
+      });
+  const auto at = [&](int i) { return result.begin() + i; };
+  b.td_rms.assign(at(0), at(points));
+  b.mc_rms.assign(at(points), at(2 * points));
+  b.td_sweeps = result[2 * static_cast<std::size_t>(points)] / points;
+  b.mc_sweeps = result[2 * static_cast<std::size_t>(points) + 1] / points;
+  return b;
+}
+
+std::vector<double> alpha_grid(int steps) {
+  std::vector<double> alphas;
+  for (int k = 1; k <= steps; ++k) alphas.push_back(static_cast<double>(k) / steps);
+  return alphas;
+}
+
+std::pair<double, double> AlphaSweep::best(std::size_t c) const {
+  std::size_t arg = 0;
+  for (std::size_t a = 1; a < alphas.size(); ++a) {
+    if (rms[c][a] < rms[c][arg]) arg = a;
+  }
+  return {alphas[arg], rms[c][arg]};
+}
+
+AlphaSweep n_step_figure(const NStepSettings& settings) {
+  const FiniteMdp walk19 = rl::mdp::random_walk_19();
+  const Values truth = walk_values(walk19, settings.gamma);
+  const int n_states = walk19.num_states();
+  const int num_alphas = static_cast<int>(settings.alphas.size());
+  AlphaSweep sweep{.names = {}, .alphas = settings.alphas, .rms = {}};
+  for (std::size_t i = 0; i < settings.ns.size(); ++i) {
+    const int n = settings.ns[i];
+    const std::uint64_t stream = rl::derive_seed(settings.seed, kNStep + i);
+    sweep.rms.push_back(mean_of_runs(
+        settings.runs, num_alphas, settings.threads, [&](int r, std::vector<double>& res) {
+          rl::mdp::MdpEnvironment env(walk19);
+          for (int a = 0; a < num_alphas; ++a) {
+            Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
+                                   static_cast<std::uint64_t>(r));
+            rl::tabular::NStepTd td(n_states,
+                                    {.n = n,
+                                     .alpha = settings.alphas[static_cast<std::size_t>(a)],
+                                     .gamma = settings.gamma});
+            res[static_cast<std::size_t>(a)] =
+                mean_rms_over_episodes(td, env, rng, walk19, truth, settings.episodes);
+          }
+        }));
+    sweep.names.push_back(fmt::format("n={}", n));
+  }
+  return sweep;
+}
+
+LambdaFigure td_lambda_figure(const LambdaSettings& settings) {
+  const FiniteMdp walk19 = rl::mdp::random_walk_19();
+  const Values truth = walk_values(walk19, settings.gamma);
+  const int n_states = walk19.num_states();
+  const int num_alphas = static_cast<int>(settings.alphas.size());
+  LambdaFigure f;
+  f.accumulating.alphas = settings.alphas;
+  f.replacing.alphas = settings.alphas;
+  for (std::size_t i = 0; i < settings.lambdas.size(); ++i) {
+    const std::uint64_t stream = rl::derive_seed(settings.seed, kLambda + i);
+    // Per run: the RMS of every α with accumulating traces, then with replacing traces. Both
+    // kinds see the same episodes (the walk does not depend on the learner).
+    const std::vector<double> both = mean_of_runs(
+        settings.runs, 2 * num_alphas, settings.threads, [&](int r, std::vector<double>& res) {
+          rl::mdp::MdpEnvironment env(walk19);
+          for (int k = 0; k < 2; ++k) {
+            for (int a = 0; a < num_alphas; ++a) {
+              Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
+                                     static_cast<std::uint64_t>(r));
+              rl::tabular::TdLambda td(n_states,
+                                       {.lambda = settings.lambdas[i],
+                                        .alpha = settings.alphas[static_cast<std::size_t>(a)],
+                                        .gamma = settings.gamma,
+                                        .traces = k == 0 ? rl::tabular::TraceKind::Accumulating
+                                                         : rl::tabular::TraceKind::Replacing});
+              res[static_cast<std::size_t>(k * num_alphas + a)] =
+                  mean_rms_over_episodes(td, env, rng, walk19, truth, settings.episodes);
+            }
+          }
+        });
+    const std::string name = fmt::format("l={}", number(settings.lambdas[i]));
+    f.accumulating.names.push_back(name);
+    f.accumulating.rms.emplace_back(both.begin(), both.begin() + num_alphas);
+    f.replacing.names.push_back(name);
+    f.replacing.rms.emplace_back(both.begin() + num_alphas, both.end());
+  }
+  return f;
+}
+
+GridProblem grid_problem(mdp::FiniteMdp mdp, double gamma, double epsilon) {
+  GridProblem p{
+      .mdp = std::move(mdp), .policy = {0, 0}, .truth = {}, .gamma = gamma, .policy_name = {}};
+  if (epsilon >= 1.0) {
+    p.policy = rl::mdp::TabularPolicy::uniform(p.mdp);
+    p.policy_name = "The equiprobable random policy";
+  } else {
+    p.policy = epsilon_greedy_on_optimal(p.mdp, p.gamma, epsilon);
+    p.policy_name = fmt::format("The {}-greedy policy on q*", number(epsilon));
+  }
+  // Throws InvalidModel (exit 2) when the policy never terminates from some state with γ = 1.
+  p.truth = rl::tabular::evaluate_policy_exact(p.mdp, p.policy, p.gamma);
+  return p;
+}
+
+GridPrediction grid_prediction(const GridProblem& p, const GridSettings& settings) {
+  rl::tabular::TdZero td(p.policy, {.alpha = settings.alpha, .gamma = p.gamma});
+  rl::tabular::McPrediction mc(p.policy, {.visits = rl::tabular::Visits::First,
+                                          .alpha = rl::tabular::StepSize::inverse_count(),
+                                          .gamma = p.gamma});
+  rl::mdp::MdpEnvironment env(p.mdp);
+  Rng rng = rl::make_rng(rl::derive_seed(settings.seed, kGrid));
+  GridPrediction g;
+  g.visited.assign(static_cast<std::size_t>(p.mdp.num_states()), false);
+  for (int e = 0; e < settings.episodes; ++e) {
+    const rl::mdp::Episode ep = rl::mdp::run_episode(
+        env, [&](State x, Rng& r) { return p.policy.sample(x, r); }, rng, settings.max_steps);
+    for (int t = 0; t < ep.length(); ++t) {
+      td.update(step_of(ep, t));
+      g.visited[static_cast<std::size_t>(ep.states[static_cast<std::size_t>(t)])] = true;
+    }
+    mc.update_episode(ep);
+    if (!ep.terminated) ++g.truncated;
+  }
+  g.td = td.v();
+  g.mc = mc.v();
+  return g;
+}
+
+}  // namespace rl::lessons
