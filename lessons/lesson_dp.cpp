@@ -22,6 +22,8 @@
 
 #include <fmt/core.h>
 
+#include "lessons/lesson_dp.hpp"
+
 #include "lessons/cli/blocks.hpp"
 #include "lessons/cli/grid_csv.hpp"
 #include "lessons/cli/lesson_app.hpp"
@@ -55,11 +57,6 @@ using rl::mdp::TabularPolicy;
 using rl::tabular::ActionSets;
 using rl::tabular::Values;
 using Clock = std::chrono::steady_clock;
-
-const std::vector<std::string> kMethods = {
-    "value-iteration",           "value-iteration-in-place",
-    "policy-iteration",          "policy-iteration-iterative",
-    "modified-policy-iteration", "q-value-iteration"};
 
 struct Settings {
   std::string problem;
@@ -142,6 +139,10 @@ State parse_state(const FiniteMdp& mdp, const std::string& text) {
   throw rl::InvalidOption(fmt::format(
       "--state: '{}' is not a state of {}; allowed: an index in [0, {}) or a name such as '{}'",
       text, mdp.name(), mdp.num_states(), mdp.state_name(0)));
+}
+
+FiniteMdp frozen_lake_4x4() {
+  return rl::mdp::frozen_lake({.size = 4, .slippery = true});
 }
 
 State most_likely_start(const FiniteMdp& mdp) {
@@ -281,84 +282,30 @@ void trace_optimality(const Context& c, const FiniteMdp& mdp, const Values& befo
                      before[s]));
 }
 
-// --- Solving for v*, π* by the method of --method --------------------------------------------
+// --- v*, π* by the method of --method --------------------------------------------------------
 
-struct Solution {
-  Values values;
-  ActionSets optimal_actions;
-  std::string how;  // "value iteration: 87 sweeps"
-  bool converged = false;
-};
+using rl::lessons::Solution;
 
-Solution solve(const Context& c, const FiniteMdp& mdp, double gamma, double theta) {
-  namespace tab = rl::tabular;
-  const std::string& method = c.settings.method;
-  const int budget = budget_sweeps(c.settings.budget, mdp);
-  bool budget_spent = false;
-  Solution sol;
-  if (method == "value-iteration" || method == "value-iteration-in-place") {
-    const bool in_place = method == "value-iteration-in-place";
-    const auto bar = sweep_bar(c.out, mdp, "v*", budget);
-    tab::SweepObserver advance;
-    if (bar) advance = [&bar](const tab::SweepInfo&) { bar->advance(); };
-    tab::ValueIterationResult r = tab::value_iteration(
-        mdp,
-        {.gamma = gamma,
-         .theta = theta,
-         .max_sweeps = budget,
-         .mode = in_place ? tab::SweepMode::InPlace : tab::SweepMode::Synchronous},
-        advance);
-    budget_spent = r.sweeps >= budget;
-    sol = {
-        std::move(r.values), std::move(r.optimal_actions),
-        fmt::format("value iteration{}: {} sweeps{} max |Δ| < {:g}", in_place ? " (in place)" : "",
-                    r.sweeps, r.converged ? " to" : ", not yet", theta),
-        r.converged};
-  } else if (method == "policy-iteration" || method == "policy-iteration-iterative") {
-    const bool iterative = method == "policy-iteration-iterative";
-    tab::PolicyIterationResult r = tab::policy_iteration(
-        mdp,
-        {.gamma = gamma,
-         .evaluation = iterative ? tab::EvaluationMethod::Iterative : tab::EvaluationMethod::Exact,
-         .theta = std::min(theta, 1e-10),
-         .max_sweeps = budget,
-         .max_total_sweeps = budget});
-    int sweeps = 0;
-    for (int s : r.sweeps_per_iteration) sweeps += s;
-    budget_spent = iterative && sweeps >= budget;
-    sol = {std::move(r.values), std::move(r.optimal_actions),
-           iterative ? fmt::format("policy iteration: {} improvements, {} evaluation sweeps",
-                                   r.improvements, sweeps)
-                     : fmt::format("policy iteration: {} improvements, {} exact solves",
-                                   r.improvements, r.iterations),
-           r.converged};
-  } else if (method == "modified-policy-iteration") {
-    const int rounds = std::max(1, budget / 5);
-    tab::ModifiedPolicyIterationResult r = tab::modified_policy_iteration(
-        mdp, {.gamma = gamma, .sweeps = 5, .theta = theta, .max_iterations = rounds});
-    budget_spent = r.iterations >= rounds;
-    sol = {std::move(r.values), std::move(r.optimal_actions),
-           fmt::format("modified policy iteration (k = 5): {} rounds, {} sweeps", r.iterations,
-                       r.sweeps),
-           r.converged};
-  } else {
-    tab::QValueIterationResult r =
-        tab::q_value_iteration(mdp, {.gamma = gamma, .theta = theta, .max_sweeps = budget});
-    budget_spent = r.sweeps >= budget;
-    sol = {std::move(r.values), std::move(r.optimal_actions),
-           fmt::format("Q-value iteration: {} sweeps{} max |ΔQ| < {:g}", r.sweeps,
-                       r.converged ? " to" : ", not yet", theta),
-           r.converged};
-  }
-  if (!sol.converged) {
-    sol.how += budget_spent ? fmt::format(" (stopped at the budget of {} sweeps, --budget)", budget)
-                            : std::string(" (did NOT converge)");
-  }
-  return sol;
+rl::lessons::SolveSettings solve_settings(const Context& c) {
+  return {.method = c.settings.method, .theta = kTightTheta, .budget = c.settings.budget};
+}
+
+// A progress bar on stderr for each long run on a large model (TTY only).
+rl::lessons::SweepProgress progress_bars(const Context& c, const FiniteMdp& mdp) {
+  return [&c, &mdp](const std::string& label, int sweeps) -> rl::tabular::SweepObserver {
+    std::shared_ptr<rl::text::ProgressBar> bar = sweep_bar(c.out, mdp, label, sweeps);
+    if (!bar) return {};
+    return [bar](const rl::tabular::SweepInfo&) { bar->advance(); };
+  };
+}
+
+Solution solve(const Context& c, const FiniteMdp& mdp, double gamma) {
+  return rl::lessons::solve_optimal(mdp, gamma, solve_settings(c), progress_bars(c, mdp));
 }
 
 // v* and π*: on the grid when the MDP has one, otherwise as a table.
 void print_optimal(const Context& c, const FiniteMdp& mdp, const Solution& sol, int precision) {
+  c.line("  " + sol.how);
   if (mdp.grid() && arrows_drawable(mdp)) {
     print_blocks(c, {value_grid(mdp, sol.values, "v*", precision, c.out),
                      arrow_grid(mdp, sol.optimal_actions, "π* (all optimal actions)", c.out)});
@@ -382,8 +329,6 @@ void print_optimal(const Context& c, const FiniteMdp& mdp, const Solution& sol, 
 // --- Section 1: iterative policy evaluation (Figure 4.1) --------------------------------------
 
 void section_evaluation(const Context& c, const FiniteMdp& mdp, double gamma, bool book) {
-  namespace tab = rl::tabular;
-  const TabularPolicy pi = TabularPolicy::uniform(mdp);
   const double theta = c.settings.theta;
   if (book) {
     c.heading("Iterative policy evaluation — Sutton & Barto, Example 4.1 / Figure 4.1",
@@ -395,98 +340,50 @@ void section_evaluation(const Context& c, const FiniteMdp& mdp, double gamma, bo
                           gamma_text(gamma)));
   }
   c.formula("v_{k+1}(s) = Σ_a π(a|s) Σ_s' p(s'|s,a) [ r + γ v_k(s') ]                 (eq. 4.5)");
-
-  // Sweep, keeping v_k for the pictures at k = 0, 1, 2, 3, 10 and at convergence.
-  struct Snapshot {
-    std::string k;  // "0", "1", ..., "∞"
-    std::string title;
-    Values values;
-  };
-  tab::IterativePolicyEvaluation evaluation(mdp, pi, {.gamma = gamma, .theta = theta});
-  const std::vector<int> shown = {1, 2, 3, 10};
-  std::vector<Snapshot> snapshots = {{"0", "k = 0", evaluation.values()}};
-  bool converged = false;
-  const int max_sweeps = 100'000;
-  while (evaluation.sweeps() < max_sweeps) {
-    const Values before = evaluation.values();
-    const double delta = evaluation.sweep();
-    const int k = evaluation.sweeps();
+  // --trace prints each backup of the traced state, --step pauses after each of sweeps 1 … 10.
+  const TabularPolicy pi = TabularPolicy::uniform(mdp);
+  auto watch = [&](const rl::lessons::SweepStep& step) {
     if (c.trace_state) {
-      trace_expectation(c, mdp, pi, before, evaluation.values(), gamma, *c.trace_state, k);
+      trace_expectation(c, mdp, pi, step.before, step.after, gamma, *c.trace_state, step.sweep);
     }
-    if (k <= 10) {
-      if (std::find(shown.begin(), shown.end(), k) != shown.end()) {
-        snapshots.push_back({std::to_string(k), fmt::format("k = {}", k), evaluation.values()});
-      }
-      if (c.out.options().step) {
-        c.line(fmt::format("  sweep {}: max |Δ| = {:.4g}", k, delta));
-        c.pause(fmt::format("sweep {}", k));
-      }
+    if (step.sweep <= 10 && c.out.options().step) {
+      c.line(fmt::format("  sweep {}: max |Δ| = {:.4g}", step.sweep, step.delta));
+      c.pause(fmt::format("sweep {}", step.sweep));
     }
-    if (!std::isfinite(delta)) break;
-    if (delta < theta) {
-      converged = true;
-      break;
-    }
-  }
-  const int sync_sweeps = evaluation.sweeps();
-  snapshots.push_back({converged ? "∞" : std::to_string(sync_sweeps),
-                       converged ? fmt::format("k = ∞ ({} sweeps)", sync_sweeps)
-                                 : fmt::format("k = {} (not converged)", sync_sweeps),
-                       evaluation.values()});
+  };
+  const rl::lessons::EvaluationFigure fig = rl::lessons::policy_evaluation_figure(
+      mdp, {.gamma = gamma, .theta = theta, .find_first_optimal = book}, watch);
 
   if (mdp.grid() && arrows_drawable(mdp) && mdp.num_states() <= 64) {
     // The book's two columns: v_k on the left, the greedy policy w.r.t. v_k on its right.
-    for (const Snapshot& snap : snapshots) {
+    for (const rl::lessons::EvaluationSnapshot& snap : fig.snapshots) {
       const int precision = snap.k.size() == 1 && snap.k != "∞" ? 2 : 1;
-      const ActionSets greedy = tab::improve_policy(mdp, snap.values, gamma, 1e-9).actions;
       print_blocks(c,
                    {value_grid(mdp, snap.values, "v_k for " + snap.title, precision, c.out),
-                    arrow_grid(mdp, greedy, "greedy policy w.r.t. v_" + snap.k, c.out)},
+                    arrow_grid(mdp, snap.greedy, "greedy policy w.r.t. v_" + snap.k, c.out)},
                    4);
       c.line();
     }
   } else if (mdp.grid()) {
-    print_blocks(c, {value_grid(mdp, snapshots.back().values, snapshots.back().title, 1, c.out)});
+    const rl::lessons::EvaluationSnapshot& last = fig.snapshots.back();
+    print_blocks(c, {value_grid(mdp, last.values, last.title, 1, c.out)});
   }
 
   // The exact solve and the sweep counts of both sweep modes.
-  std::string exact_line;
-  try {
-    const Values exact = tab::evaluate_policy_exact(mdp, pi, gamma);
-    exact_line = fmt::format("exact solve of (I − γP^π) v = r^π: max |v_k − v_π| = {:.1e}",
-                             (evaluation.values() - exact).lpNorm<Eigen::Infinity>());
-  } catch (const rl::InvalidModel& e) {
-    exact_line = fmt::format("exact solve: {}", e.what());
-  }
-  const tab::EvaluationResult in_place = tab::evaluate_policy(
-      mdp, pi,
-      {.gamma = gamma, .theta = theta, .max_sweeps = max_sweeps, .mode = tab::SweepMode::InPlace});
   c.line(fmt::format("  sweeps until max |Δ| < {:g}: synchronous {}{}, in place {}{}", theta,
-                     sync_sweeps, converged ? "" : " (not converged)", in_place.sweeps,
-                     in_place.converged ? "" : " (not converged)"));
-  c.line("  " + exact_line);
+                     fig.sweeps, fig.converged ? "" : " (not converged)", fig.in_place_sweeps,
+                     fig.in_place_converged ? "" : " (not converged)"));
+  c.line("  " + (fig.exact_error
+                     ? fmt::format("exact solve of (I − γP^π) v = r^π: max |v_k − v_π| = {:.1e}",
+                                   *fig.exact_error)
+                     : fmt::format("exact solve: {}", fig.exact_failure)));
   c.line();
   if (book) {
-    // When does the greedy policy become optimal (every action it takes optimal)?
-    const ActionSets optimal =
-        tab::value_iteration(mdp, {.gamma = gamma, .theta = kTightTheta}).optimal_actions;
-    std::string first_optimal = "not in these pictures";
-    for (const Snapshot& snap : snapshots) {
-      const ActionSets greedy = tab::improve_policy(mdp, snap.values, gamma, 1e-9).actions;
-      bool all_optimal = true;
-      for (State s = 0; s < mdp.num_states(); ++s) {
-        for (Action a : greedy[s]) all_optimal = all_optimal && optimal.contains(s, a);
-      }
-      if (all_optimal) {
-        first_optimal = "already at k = " + snap.k;
-        break;
-      }
-    }
     c.notice(fmt::format(
         "the greedy policy is optimal {}, long before the values converge; in-place sweeps "
         "use new values at once and need {} sweeps instead of {}.",
-        first_optimal, in_place.sweeps, sync_sweeps));
+        fig.first_optimal_k ? "already at k = " + *fig.first_optimal_k : "not in these pictures",
+        fig.in_place_sweeps, fig.sweeps));
   }
 }
 
@@ -494,20 +391,17 @@ void section_evaluation(const Context& c, const FiniteMdp& mdp, double gamma, bo
 
 void section_gridworld_35(const Context& c) {
   const FiniteMdp mdp = rl::mdp::sutton_barto_gridworld_3_5();
-  const double gamma = 0.9;
   c.heading("The gridworld of Sutton & Barto, Example 3.5 / Figures 3.2 and 3.5",
             "5×5 · from A every action: +10 and on to A′, from B: +5 and on to B′ · off the grid "
             "−1 · γ = 0.9");
   c.formula("v_π = r^π + γ P^π v_π   solved exactly: (I − γP^π) v_π = r^π            (eq. 4.4)");
-  const Values v_pi = rl::tabular::evaluate_policy_exact(mdp, TabularPolicy::uniform(mdp), gamma);
-  print_blocks(c, {value_grid(mdp, v_pi, "v_π of the random policy (Fig 3.2)", 1, c.out)});
+  const rl::lessons::GridworldFigure fig = rl::lessons::gridworld_figure(solve_settings(c));
+  print_blocks(c, {value_grid(mdp, fig.v_pi, "v_π of the random policy (Fig 3.2)", 1, c.out)});
   c.formula(
       "v*(s) = max_a Σ_s' p(s'|s,a) [ r + γ v*(s') ]                              (eq. 3.19)");
-  const Solution sol = solve(c, mdp, gamma, kTightTheta);
-  c.line("  " + sol.how);
-  print_optimal(c, mdp, sol, 1);
+  print_optimal(c, mdp, fig.optimal, 1);
   c.line(fmt::format("  v*(A) = {:.4f} = 10 / (1 − 0.9⁵): +10, then four steps back to A",
-                     sol.values[1]));
+                     fig.optimal.values[1]));
   c.line();
   c.notice(
       "the random policy loses value near the edges, where it bumps off the grid, while v* is "
@@ -517,23 +411,7 @@ void section_gridworld_35(const Context& c) {
 
 // --- Section 3: policy iteration versus value iteration ----------------------------------------
 
-struct Run {
-  std::string method;
-  std::string short_name;  // for the chart legend
-  int iterations = 0;
-  int sweeps = 0;
-  long long backups = 0;
-  double ms = 0.0;
-  Values values{};
-  ActionSets actions{};
-  std::vector<double> residuals{};
-  bool converged = false;
-  bool budget_spent = false;  // stopped because it reached --budget
-  std::string note{};         // instead of "optimal π" (a skipped method)
-};
-
 void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bool book) {
-  namespace tab = rl::tabular;
   const double theta = c.settings.theta;
   c.heading(book ? "Policy iteration versus value iteration — the course lecture's comparison"
                  : std::string("Policy iteration versus value iteration"),
@@ -541,153 +419,15 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
                         mdp.num_states(), mdp.num_pairs(), gamma_text(gamma), theta));
   c.formula("PI: evaluate π exactly (or to θ), then π ← greedy(v_π); stop when π is stable");
   c.formula("VI: v ← max_a [ r + γ P v ] once per sweep (eq. 4.10); stop when max |Δ| < θ");
-  const long long pairs = mdp.num_pairs();
-  const int budget = budget_sweeps(c.settings.budget, mdp);  // sweeps per method
-  std::vector<Run> runs;
-  // Every sweep advances the method's progress bar (large models only).
-  auto with_bar = [](rl::text::ProgressBar* bar, tab::SweepObserver inner) -> tab::SweepObserver {
-    if (!bar) return inner;
-    return [bar, inner = std::move(inner)](const tab::SweepInfo& info) {
-      bar->advance();
-      if (inner) inner(info);
+  rl::lessons::SweepTrace trace;
+  if (c.trace_state) {
+    trace = [&](const rl::lessons::SweepStep& step) {
+      trace_optimality(c, mdp, step.before, step.after, gamma, *c.trace_state, step.sweep);
     };
-  };
-
-  auto value_run = [&](const std::string& name, const std::string& short_name, tab::SweepMode mode,
-                       tab::InitialValues initial) {
-    Run run{.method = name, .short_name = short_name};
-    std::optional<Values> previous;
-    const auto start = Clock::now();
-    tab::SweepObserver trace;
-    if (c.trace_state && mode == tab::SweepMode::Synchronous &&
-        initial == tab::InitialValues::Zero) {
-      previous = Values::Zero(mdp.num_states());
-      trace = [&](const tab::SweepInfo& info) {
-        trace_optimality(c, mdp, *previous, info.values, gamma, *c.trace_state, info.sweep);
-        *previous = info.values;
-      };
-    }
-    const auto bar = sweep_bar(c.out, mdp, short_name, budget);
-    tab::ValueIterationResult r = tab::value_iteration(
-        mdp,
-        {.gamma = gamma, .theta = theta, .max_sweeps = budget, .mode = mode, .initial = initial},
-        with_bar(bar.get(), trace));
-    run.ms = ms_since(start);
-    run.iterations = run.sweeps = r.sweeps;
-    run.backups = r.backups_per_sweep * r.sweeps;
-    run.values = std::move(r.values);
-    run.actions = std::move(r.optimal_actions);
-    run.residuals = std::move(r.residuals);
-    run.converged = r.converged;
-    run.budget_spent = !r.converged && r.sweeps >= budget;
-    runs.push_back(std::move(run));
-  };
-  value_run("value iteration, synchronous", "VI", tab::SweepMode::Synchronous,
-            tab::InitialValues::Zero);
-  value_run("value iteration, in place", "VI in place", tab::SweepMode::InPlace,
-            tab::InitialValues::Zero);
-  value_run("value iteration, V₀ = max_a r", "VI from max r", tab::SweepMode::Synchronous,
-            tab::InitialValues::MaxReward);
-  {
-    Run run{.method = "Q-value iteration", .short_name = "Q-VI"};
-    const auto start = Clock::now();
-    const auto bar = sweep_bar(c.out, mdp, run.short_name, budget);
-    tab::QValueIterationResult r = tab::q_value_iteration(
-        mdp, {.gamma = gamma, .theta = theta, .max_sweeps = budget}, with_bar(bar.get(), {}));
-    run.ms = ms_since(start);
-    run.iterations = run.sweeps = r.sweeps;
-    run.backups = pairs * r.sweeps;
-    run.values = std::move(r.values);
-    run.actions = std::move(r.optimal_actions);
-    run.residuals = std::move(r.residuals);
-    run.converged = r.converged;
-    run.budget_spent = !r.converged && r.sweeps >= budget;
-    runs.push_back(std::move(run));
   }
-  std::optional<std::string> pi_error;
-  for (const tab::EvaluationMethod evaluation :
-       {tab::EvaluationMethod::Exact, tab::EvaluationMethod::Iterative,
-        tab::EvaluationMethod::Modified}) {
-    const bool exact = evaluation == tab::EvaluationMethod::Exact;
-    const bool modified = evaluation == tab::EvaluationMethod::Modified;
-    Run run{.method = exact      ? "policy iteration, exact solve"
-                      : modified ? "policy iteration, modified"
-                                 : "policy iteration, in place",
-            .short_name = exact      ? "PI exact"
-                          : modified ? "PI modified"
-                                     : "PI (evaluation sweeps)"};
-    if (exact && mdp.num_states() > kExactSolveLimit) {
-      run.note = "too large";  // see the line under the table
-      runs.push_back(std::move(run));
-      continue;
-    }
-    try {
-      const auto start = Clock::now();
-      const auto bar = exact ? nullptr : sweep_bar(c.out, mdp, run.short_name, budget);
-      tab::PolicyIterationResult r = tab::policy_iteration(mdp,
-                                                           {.gamma = gamma,
-                                                            .evaluation = evaluation,
-                                                            .theta = std::min(theta, 1e-8),
-                                                            .max_sweeps = budget,
-                                                            .max_total_sweeps = budget},
-                                                           {}, with_bar(bar.get(), {}));
-      run.ms = ms_since(start);
-      run.iterations = r.iterations;
-      for (int s : r.sweeps_per_iteration) run.sweeps += s;
-      run.backups = exact ? 0 : pairs * run.sweeps;  // the LU solve does no backups
-      run.values = std::move(r.values);
-      run.actions = std::move(r.optimal_actions);
-      run.residuals = std::move(r.residuals);
-      run.converged = r.converged;
-      run.budget_spent = !exact && !r.converged && run.sweeps >= budget;
-      runs.push_back(std::move(run));
-    } catch (const rl::InvalidModel& e) {
-      pi_error = e.what();
-    }
-  }
-  {
-    Run run{.method = "modified PI, k = 5 sweeps", .short_name = "modified PI, k = 5"};
-    const auto start = Clock::now();
-    const int rounds = std::max(1, budget / 5);  // 5 sweeps a round
-    const auto bar = sweep_bar(c.out, mdp, run.short_name, budget);
-    tab::ModifiedPolicyIterationResult r = tab::modified_policy_iteration(
-        mdp, {.gamma = gamma, .sweeps = 5, .theta = theta, .max_iterations = rounds},
-        with_bar(bar.get(), {}));
-    run.ms = ms_since(start);
-    run.iterations = r.iterations;
-    run.sweeps = r.sweeps;
-    run.backups = pairs * r.sweeps;
-    run.values = std::move(r.values);
-    run.actions = std::move(r.optimal_actions);
-    run.residuals = std::move(r.residuals);
-    run.converged = r.converged;
-    run.budget_spent = !r.converged && r.iterations >= rounds;
-    runs.push_back(std::move(run));
-  }
-
-  // v* to compare with: the exact policy-iteration result when there is one, else that of
-  // modified policy iteration (v of a stable policy to θ), else a tight VI within the budget.
-  Values v_star;
-  ActionSets best;
-  auto converged_run = [&](const std::string& method) {
-    return std::find_if(runs.begin(), runs.end(),
-                        [&](const Run& run) { return run.method == method && run.converged; });
-  };
-  bool v_star_known = true;
-  if (const auto exact_pi = converged_run("policy iteration, exact solve");
-      exact_pi != runs.end()) {
-    v_star = exact_pi->values;
-  } else if (const auto modified_pi = converged_run("policy iteration, modified");
-             modified_pi != runs.end()) {
-    v_star = modified_pi->values;
-  } else {
-    const auto bar = sweep_bar(c.out, mdp, "v* for the table", budget);
-    tab::ValueIterationResult r = tab::value_iteration(
-        mdp, {.gamma = gamma, .theta = kTightTheta, .max_sweeps = budget}, with_bar(bar.get(), {}));
-    v_star = std::move(r.values);
-    v_star_known = r.converged;
-  }
-  best = tab::improve_policy(mdp, v_star, gamma, 1e-6).actions;
+  const rl::lessons::Comparison cmp = rl::lessons::compare_methods(
+      mdp, {.gamma = gamma, .theta = theta, .budget = c.settings.budget}, trace,
+      progress_bars(c, mdp));
 
   rl::text::Table table;
   table.title = c.t("Policy iteration versus value iteration");
@@ -695,46 +435,40 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
   table.columns = {"iterations", "sweeps", "backups", "time ms", "max |v − v*|", "optimal π"};
   table.precision = {0, 0, 0, 3, 1};
   bool any_budget_spent = false;
-  for (const Run& run : runs) {
+  for (const rl::lessons::MethodRun& run : cmp.runs) {
     if (!run.note.empty()) {
       table.add_row(c.t(run.method), {std::monostate{}, std::monostate{}, std::monostate{},
                                       std::monostate{}, std::monostate{}, run.note});
       continue;
     }
-    // The greedy policy is optimal when every action it takes is optimal.
-    bool optimal = run.converged;
-    for (State s = 0; s < mdp.num_states() && optimal; ++s) {
-      for (Action a : run.actions[s]) optimal = optimal && best.contains(s, a);
-    }
     any_budget_spent = any_budget_spent || run.budget_spent;
-    const std::string verdict = run.converged      ? (optimal ? "yes" : "no")
+    const std::string verdict = run.converged      ? (run.optimal ? "yes" : "no")
                                 : run.budget_spent ? "out of budget"
                                                    : "not converged";
     table.add_row(
         c.t(run.method),
         {static_cast<double>(run.iterations), static_cast<double>(run.sweeps),
-         static_cast<double>(run.backups), run.ms,
-         fmt::format("{:.1e}", (run.values - v_star).lpNorm<Eigen::Infinity>()), verdict});
+         static_cast<double>(run.backups), run.ms, fmt::format("{:.1e}", run.error), verdict});
   }
   c.out.table(table);
-  if (pi_error) c.line("  policy iteration: " + *pi_error);
-  if (mdp.num_states() > kExactSolveLimit) {
+  if (cmp.pi_error) c.line("  policy iteration: " + *cmp.pi_error);
+  if (cmp.too_large) {
     c.line(
         fmt::format("  too large: the exact solve is skipped above {} states", kExactSolveLimit));
   }
   if (any_budget_spent) {
     c.line(fmt::format(
         "  out of budget: stopped at the budget of {} sweeps (--budget {:g} backups / {} pairs)",
-        budget, c.settings.budget, pairs));
+        cmp.budget_sweeps, c.settings.budget, mdp.num_pairs()));
   }
-  if (!v_star_known) {
+  if (!cmp.v_star_known) {
     c.line("  no reference converged within the budget: max |v − v*| compares with value");
-    c.line(fmt::format("  iteration after {} sweeps, not with v*", budget));
+    c.line(fmt::format("  iteration after {} sweeps, not with v*", cmp.budget_sweeps));
   }
 
   // Residual curves: log10 max |Δ| per sweep.
   std::vector<rl::text::Series> series;
-  for (const Run& run : runs) {
+  for (const rl::lessons::MethodRun& run : cmp.runs) {
     if (run.residuals.empty() || run.method.find("V₀") != std::string::npos) continue;
     if (run.method.find("exact") != std::string::npos) continue;
     std::vector<double> y;
@@ -756,49 +490,39 @@ void section_comparison(const Context& c, const FiniteMdp& mdp, double gamma, bo
 // --- Section 4: the gambler's problem (Figure 4.3) ----------------------------------------------
 
 void section_gambler(const Context& c) {
-  namespace tab = rl::tabular;
-  const double p = 0.4;
-  const FiniteMdp mdp = rl::mdp::gamblers_problem({.p_heads = p, .goal = 100});
+  const rl::lessons::GamblerSettings settings;
+  const FiniteMdp mdp = rl::mdp::gamblers_problem({.p_heads = settings.p_heads, .goal = 100});
   c.heading("The gambler's problem — Sutton & Barto, Example 4.3 / Figure 4.3",
             "capital 1..99 · stake 1..min(s, 100 − s) · heads (p_h = 0.4) wins the stake · "
             "+1 at 100 · γ = 1");
   c.formula(
       "v_{k+1}(s) = max_stake [ p_h v_k(s + stake) + (1 − p_h) v_k(s − stake) ]      (eq. 4.10)");
-  tab::ValueIteration vi(mdp, {.gamma = 1.0, .theta = kTightTheta});
-  std::vector<rl::text::Series> series;
+  const rl::lessons::GamblerFigure fig = rl::lessons::gambler_figure(settings);
   std::vector<double> capital;
   for (int s = 1; s < 100; ++s) capital.push_back(s);
-  auto snapshot = [&](const std::string& name) {
-    std::vector<double> y;
-    for (int s = 1; s < 100; ++s) y.push_back(vi.values()[s]);
-    series.push_back({.name = name, .y = std::move(y), .x = capital});
-  };
-  double delta = 1.0;
-  while (delta >= kTightTheta && vi.sweeps() < 100'000) {
-    delta = vi.sweep();
-    const int k = vi.sweeps();
-    if (k == 1 || k == 2 || k == 3 || k == 32) snapshot(fmt::format("sweep {}", k));
+  std::vector<rl::text::Series> series;
+  for (std::size_t i = 0; i < fig.sweeps.size(); ++i) {
+    const int k = fig.sweeps[i].sweep;
+    series.push_back({.name = i + 1 == fig.sweeps.size() ? fmt::format("final (sweep {})", k)
+                                                         : fmt::format("sweep {}", k),
+                      .y = fig.sweeps[i].values,
+                      .x = capital});
   }
-  snapshot(fmt::format("final (sweep {})", vi.sweeps()));
   c.out.chart(series, {.title = "Value estimates v_k(s) after sweeps 1, 2, 3, 32 and the last",
                        .x_label = "capital",
                        .y_label = "",
                        .width = 96,
                        .height = 14});
 
-  const ActionSets stakes = tab::improve_policy(mdp, vi.values(), 1.0, 1e-9).actions;
   std::vector<double> smallest;
-  int several = 0;
   std::string examples;
+  int shown = 0;
   for (State s = 1; s < 100; ++s) {
-    if (stakes[s].size() > 1) {
-      ++several;
-      if (several <= 3) {
-        examples += fmt::format("{}${}: {{{}}}", examples.empty() ? "" : ", ", s,
-                                action_list(mdp, stakes[s]));
-      }
+    if (fig.stakes[s].size() > 1 && ++shown <= 3) {
+      examples += fmt::format("{}${}: {{{}}}", examples.empty() ? "" : ", ", s,
+                              action_list(mdp, fig.stakes[s]));
     }
-    smallest.push_back(stakes[s].front());
+    smallest.push_back(fig.smallest_stake[static_cast<std::size_t>(s)]);
   }
   // The lower panel of Figure 4.3: the stake against the capital, as a chart (the shape) and as
   // a 10 × 10 table (the numbers; row r, column c is capital 10r + c).
@@ -829,8 +553,8 @@ void section_gambler(const Context& c) {
   }
   c.out.table(table);
   c.line(fmt::format("  v*(50) = {:.6f} = p_h     v*(25) = {:.6f} = p_h²     v*(75) = {:.6f}",
-                     vi.values()[50], vi.values()[25], vi.values()[75]));
-  c.line(fmt::format("  {} of 99 capitals have more than one optimal stake, e.g. {}", several,
+                     fig.values[50], fig.values[25], fig.values[75]));
+  c.line(fmt::format("  {} of 99 capitals have more than one optimal stake, e.g. {}", fig.several,
                      examples));
   c.line();
   c.notice(
@@ -842,42 +566,18 @@ void section_gambler(const Context& c) {
 
 // --- Section 5: Jack's car rental (Figure 4.2) ---------------------------------------------------
 
-// The move of π in s: the action with the largest probability (ties: the smallest move).
-int move_of(const FiniteMdp& mdp, const TabularPolicy& pi, State s, int max_move) {
-  Action best = mdp.legal_actions(s).front();
-  for (Action a : mdp.legal_actions(s)) {
-    if (pi.prob(s, a) > pi.prob(s, best) + 1e-12 ||
-        (std::abs(pi.prob(s, a) - pi.prob(s, best)) <= 1e-12 &&
-         std::abs(a - max_move) < std::abs(best - max_move))) {
-      best = a;
-    }
-  }
-  return best - max_move;
-}
-
 void section_jacks(const Context& c) {
-  namespace tab = rl::tabular;
   const bool quick = c.out.quick();
-  const rl::mdp::JacksCarRentalOptions options =
-      quick ? rl::mdp::JacksCarRentalOptions{.max_cars = 8, .max_move = 3, .parking_limit = 8}
-            : rl::mdp::JacksCarRentalOptions{};
-  const int cars = options.max_cars;
   c.heading("Jack's car rental — Sutton & Barto, Example 4.2 / Figure 4.2",
             quick ? "--quick: a smaller model, 8 cars a location and moves up to 3"
                   : "two locations of 20 cars · move ≤ 5 overnight at $2 · $10 a rental · γ = 0.9");
   c.line("requests Poisson(3) and (4) · returns Poisson(3) and (2), rentable the next day");
   c.line();
-  const auto build_start = Clock::now();
-  const FiniteMdp mdp = rl::mdp::jacks_car_rental(options);
-  const double build_ms = ms_since(build_start);
-  std::vector<Action> nothing(static_cast<std::size_t>(mdp.num_states()),
-                              rl::mdp::jacks_action(0, options.max_move));
-  std::vector<TabularPolicy> policies;
-  const auto start = Clock::now();
-  const tab::PolicyIterationResult r = tab::policy_iteration(
-      mdp, {.gamma = 0.9}, TabularPolicy::deterministic(mdp, nothing),
-      [&](const tab::PolicyIterationStep& step) { policies.push_back(step.policy); });
-  const double solve_ms = ms_since(start);
+  const rl::lessons::JacksFigure fig = rl::lessons::jacks_figure(
+      quick ? rl::mdp::JacksCarRentalOptions{.max_cars = 8, .max_move = 3, .parking_limit = 8}
+            : rl::mdp::JacksCarRentalOptions{});
+  const int cars = fig.options.max_cars;
+  const std::size_t last = fig.moves.size() - 1;
 
   auto grid_table = [&](const std::string& title, auto&& cell) {
     rl::text::Table table;
@@ -886,27 +586,27 @@ void section_jacks(const Context& c) {
     for (int n2 = 0; n2 <= cars; ++n2) table.columns.push_back(std::to_string(n2));
     for (int n1 = cars; n1 >= 0; --n1) {
       std::vector<rl::text::Cell> row;
-      for (int n2 = 0; n2 <= cars; ++n2) row.push_back(cell(rl::mdp::jacks_state(n1, n2, cars)));
+      for (int n2 = 0; n2 <= cars; ++n2) row.push_back(cell(n1, n2));
       table.add_row(std::to_string(n1), std::move(row));
     }
     return table;
   };
-  for (std::size_t k = 0; k < policies.size(); ++k) {
+  for (std::size_t k = 0; k <= last; ++k) {
     c.out.table(grid_table(
         fmt::format(
             "Policy {} (π{}): cars moved from #1 to #2 (rows: cars at #1, columns: at #2){}", k, k,
-            k + 1 == policies.size() ? " — stable, optimal" : ""),
-        [&](State s) -> rl::text::Cell {
-          const int move = move_of(mdp, policies[k], s, options.max_move);
+            k == last ? " — stable, optimal" : ""),
+        [&](int n1, int n2) -> rl::text::Cell {
+          const int move = fig.move(k, n1, n2);
           return move == 0 ? std::string(" .") : fmt::format("{:>2}", move);
         }));
     c.pause(fmt::format("π{}", k));
   }
   // v of the final policy, as a compact matrix (the table renderer's spacing would not fit 21
   // three-digit columns into 100); the full-precision numbers go to --csv.
-  rl::text::Table values = grid_table(fmt::format("Value of policy {} (v of π{}, Figure 4.2)",
-                                                  policies.size() - 1, policies.size() - 1),
-                                      [&](State s) -> rl::text::Cell { return r.values[s]; });
+  const rl::text::Table values =
+      grid_table(fmt::format("Value of policy {} (v of π{}, Figure 4.2)", last, last),
+                 [&](int n1, int n2) -> rl::text::Cell { return fig.value(n1, n2); });
   c.out.csv(values.title, rl::text::to_csv(values));
   c.line(c.t(values.title + " (rows: cars at #1, columns: at #2)"));
   std::string header = "      ";
@@ -914,32 +614,28 @@ void section_jacks(const Context& c) {
   c.line(header);
   for (int n1 = cars; n1 >= 0; --n1) {
     std::string row = fmt::format("  {:>2}  ", n1);
-    for (int n2 = 0; n2 <= cars; ++n2) {
-      row += fmt::format("{:>4.0f}", r.values[rl::mdp::jacks_state(n1, n2, cars)]);
-    }
+    for (int n2 = 0; n2 <= cars; ++n2) row += fmt::format("{:>4.0f}", fig.value(n1, n2));
     c.line(row);
   }
   c.line();
   c.line(
       fmt::format("  policy iteration from \"move nothing\": {} improvements, {} exact "
                   "evaluations, {:.0f} ms",
-                  r.improvements, r.iterations, solve_ms));
-  c.line(
-      fmt::format("  (building the model, {} outcomes: {:.0f} ms)", mdp.num_outcomes(), build_ms));
+                  fig.improvements, fig.evaluations, fig.solve_ms));
+  c.line(fmt::format("  (building the model, {} outcomes: {:.0f} ms)", fig.outcomes, fig.build_ms));
   c.line();
   c.notice(fmt::format(
       "{} improvements and π{} is stable{}. Jack moves cars towards the second location, "
       "which rents more (Poisson 4) and gets fewer back (Poisson 2); the value ranges from {:.0f} "
       "to {:.0f}.",
-      r.improvements, r.improvements, quick ? "" : ", as in the book (π₀ … π₄)",
-      r.values.minCoeff(), r.values.maxCoeff()));
+      fig.improvements, fig.improvements, quick ? "" : ", as in the book (π₀ … π₄)",
+      fig.values.minCoeff(), fig.values.maxCoeff()));
 }
 
-// --- Section 6: FrozenLake
-// ------------------------------------------------------------------------
+// --- Section 6: FrozenLake -----------------------------------------------------------------------
 
 void section_frozen_lake(const Context& c) {
-  const FiniteMdp mdp = rl::mdp::frozen_lake({.size = 4, .slippery = true});
+  const FiniteMdp mdp = frozen_lake_4x4();
   // Gymnasium defines no discount; with γ = 1 waiting is free and most of the map ties, so the
   // lesson's default is 0.99.
   const double gamma = std::isnan(c.settings.gamma) ? 0.99 : c.settings.gamma;
@@ -948,11 +644,10 @@ void section_frozen_lake(const Context& c) {
   c.line(
       fmt::format("each move slips to either side with 1/3 · γ = {} (--gamma)", gamma_text(gamma)));
   c.line();
-  const Solution sol = solve(c, mdp, gamma, kTightTheta);
-  c.line("  " + sol.how);
-  print_optimal(c, mdp, sol, 3);
-  const State start = most_likely_start(mdp);
-  c.line(fmt::format("  v*(start) = {:.4f}{}", sol.values[start],
+  const rl::lessons::FrozenLakeFigure fig =
+      rl::lessons::frozen_lake_figure(gamma, solve_settings(c));
+  print_optimal(c, mdp, fig.optimal, 3);
+  c.line(fmt::format("  v*(start) = {:.4f}{}", fig.optimal.values[fig.start],
                      gamma == 1.0 ? ": the best chance of ever reaching the goal"
                                   : ": the discounted chance of reaching the goal"));
   c.line();
@@ -960,7 +655,7 @@ void section_frozen_lake(const Context& c) {
       "on slippery ice the best move often points away from the goal or into a wall: from the "
       "start π* goes {}, so that no slip can lead into a hole. Compare --gamma 1 (waiting is "
       "free: many states tie and v* is the plain probability of success) with --gamma 0.9.",
-      action_list(mdp, sol.optimal_actions[start])));
+      action_list(mdp, fig.optimal.optimal_actions[fig.start])));
 }
 
 // --- A problem of the user's choice
@@ -1000,9 +695,7 @@ void custom_problem(const Context& c, const FiniteMdp& mdp) {
     // A model with cycles: value iteration it is.
   }
   c.heading(fmt::format("v* and π* of {}", mdp.name()), "");
-  const Solution sol = solve(c, mdp, gamma, kTightTheta);
-  c.line("  " + sol.how);
-  print_optimal(c, mdp, sol, 2);
+  print_optimal(c, mdp, solve(c, mdp, gamma), 2);
 }
 
 int run_lesson_dp(int argc, char** argv) {
@@ -1028,7 +721,7 @@ int run_lesson_dp(int argc, char** argv) {
                "that reaches it stops and the comparison says so",
                1e3, 1e12);
   app.add_choice("--method", settings.method, "How v* and π* are computed for the pictures",
-                 kMethods);
+                 rl::lessons::solve_methods());
   app.add_text("--state", settings.state,
                "With --trace: the state whose backups are printed (index or name; default (1,1) "
                "of Example 4.1, or the start state of --problem/--map)");
@@ -1094,3 +787,419 @@ const rl::cli::Registrar registrar{
      .preview = preview_dp}};
 
 }  // namespace
+
+namespace rl::lessons {
+
+namespace {
+
+namespace tab = rl::tabular;
+
+// Both observers, first then second (either may be empty).
+tab::SweepObserver chain(tab::SweepObserver first, tab::SweepObserver second) {
+  if (!first) return second;
+  if (!second) return first;
+  return [first = std::move(first), second = std::move(second)](const tab::SweepInfo& info) {
+    first(info);
+    second(info);
+  };
+}
+
+tab::SweepObserver progress_of(const SweepProgress& progress, const std::string& label,
+                               int max_sweeps) {
+  return progress ? progress(label, max_sweeps) : tab::SweepObserver{};
+}
+
+// The values, greedy actions, residuals and convergence of any DP result.
+template <typename Result>
+void take(MethodRun& run, Result& r) {
+  run.values = std::move(r.values);
+  run.actions = std::move(r.optimal_actions);
+  run.residuals = std::move(r.residuals);
+  run.converged = r.converged;
+}
+
+// Every action of `actions` is one of `optimal`'s.
+bool takes_only(const tab::ActionSets& actions, const tab::ActionSets& optimal) {
+  for (State s = 0; s < actions.num_states(); ++s) {
+    for (Action a : actions[s]) {
+      if (!optimal.contains(s, a)) return false;
+    }
+  }
+  return true;
+}
+
+// The move of π in s: the action with the largest probability (ties: the smallest move).
+int move_of(const FiniteMdp& mdp, const TabularPolicy& pi, State s, int max_move) {
+  Action best = mdp.legal_actions(s).front();
+  for (Action a : mdp.legal_actions(s)) {
+    if (pi.prob(s, a) > pi.prob(s, best) + 1e-12 ||
+        (std::abs(pi.prob(s, a) - pi.prob(s, best)) <= 1e-12 &&
+         std::abs(a - max_move) < std::abs(best - max_move))) {
+      best = a;
+    }
+  }
+  return best - max_move;
+}
+
+}  // namespace
+
+// --- Section 1 ---------------------------------------------------------------------------------
+
+EvaluationFigure policy_evaluation_figure(const FiniteMdp& mdp, const EvaluationSettings& settings,
+                                          const SweepTrace& trace) {
+  const TabularPolicy pi = TabularPolicy::uniform(mdp);
+  const double gamma = settings.gamma;
+  auto snapshot = [&](std::string k, std::string title, const Values& v) {
+    return EvaluationSnapshot{std::move(k), std::move(title), v,
+                              tab::improve_policy(mdp, v, gamma, 1e-9).actions};
+  };
+  EvaluationFigure fig;
+  // Sweep, keeping v_k for the pictures at k = 0, 1, 2, 3, 10 and at convergence.
+  tab::IterativePolicyEvaluation evaluation(mdp, pi, {.gamma = gamma, .theta = settings.theta});
+  fig.snapshots.push_back(snapshot("0", "k = 0", evaluation.values()));
+  while (evaluation.sweeps() < settings.max_sweeps) {
+    const Values before = evaluation.values();
+    const double delta = evaluation.sweep();
+    const int k = evaluation.sweeps();
+    if (trace) trace({.sweep = k, .delta = delta, .before = before, .after = evaluation.values()});
+    if (k == 1 || k == 2 || k == 3 || k == 10) {
+      fig.snapshots.push_back(
+          snapshot(std::to_string(k), fmt::format("k = {}", k), evaluation.values()));
+    }
+    if (!std::isfinite(delta)) break;
+    if (delta < settings.theta) {
+      fig.converged = true;
+      break;
+    }
+  }
+  fig.sweeps = evaluation.sweeps();
+  fig.snapshots.push_back(snapshot(fig.converged ? "∞" : std::to_string(fig.sweeps),
+                                   fig.converged
+                                       ? fmt::format("k = ∞ ({} sweeps)", fig.sweeps)
+                                       : fmt::format("k = {} (not converged)", fig.sweeps),
+                                   evaluation.values()));
+
+  try {
+    const Values exact = tab::evaluate_policy_exact(mdp, pi, gamma);
+    fig.exact_error = (evaluation.values() - exact).lpNorm<Eigen::Infinity>();
+  } catch (const rl::InvalidModel& e) {
+    fig.exact_failure = e.what();
+  }
+  const tab::EvaluationResult in_place = tab::evaluate_policy(mdp, pi,
+                                                              {.gamma = gamma,
+                                                               .theta = settings.theta,
+                                                               .max_sweeps = settings.max_sweeps,
+                                                               .mode = tab::SweepMode::InPlace});
+  fig.in_place_sweeps = in_place.sweeps;
+  fig.in_place_converged = in_place.converged;
+  if (settings.find_first_optimal) {
+    // When does the greedy policy become optimal (every action it takes optimal)?
+    const tab::ActionSets optimal =
+        tab::value_iteration(mdp, {.gamma = gamma, .theta = kTightTheta}).optimal_actions;
+    for (const EvaluationSnapshot& snap : fig.snapshots) {
+      if (takes_only(snap.greedy, optimal)) {
+        fig.first_optimal_k = snap.k;
+        break;
+      }
+    }
+  }
+  return fig;
+}
+
+// --- v* and π* by the method of --method ----------------------------------------------------
+
+const std::vector<std::string>& solve_methods() {
+  static const std::vector<std::string> methods = {
+      "value-iteration",           "value-iteration-in-place",
+      "policy-iteration",          "policy-iteration-iterative",
+      "modified-policy-iteration", "q-value-iteration"};
+  return methods;
+}
+
+Solution solve_optimal(const FiniteMdp& mdp, double gamma, const SolveSettings& settings,
+                       const SweepProgress& progress) {
+  const std::string& method = settings.method;
+  const double theta = settings.theta;
+  const int budget = budget_sweeps(settings.budget, mdp);
+  bool budget_spent = false;
+  Solution sol;
+  if (method == "value-iteration" || method == "value-iteration-in-place") {
+    const bool in_place = method == "value-iteration-in-place";
+    tab::ValueIterationResult r = tab::value_iteration(
+        mdp,
+        {.gamma = gamma,
+         .theta = theta,
+         .max_sweeps = budget,
+         .mode = in_place ? tab::SweepMode::InPlace : tab::SweepMode::Synchronous},
+        progress_of(progress, "v*", budget));
+    budget_spent = r.sweeps >= budget;
+    sol = {
+        std::move(r.values), std::move(r.optimal_actions),
+        fmt::format("value iteration{}: {} sweeps{} max |Δ| < {:g}", in_place ? " (in place)" : "",
+                    r.sweeps, r.converged ? " to" : ", not yet", theta),
+        r.converged};
+  } else if (method == "policy-iteration" || method == "policy-iteration-iterative") {
+    const bool iterative = method == "policy-iteration-iterative";
+    tab::PolicyIterationResult r = tab::policy_iteration(
+        mdp,
+        {.gamma = gamma,
+         .evaluation = iterative ? tab::EvaluationMethod::Iterative : tab::EvaluationMethod::Exact,
+         .theta = std::min(theta, 1e-10),
+         .max_sweeps = budget,
+         .max_total_sweeps = budget});
+    int sweeps = 0;
+    for (int s : r.sweeps_per_iteration) sweeps += s;
+    budget_spent = iterative && sweeps >= budget;
+    sol = {std::move(r.values), std::move(r.optimal_actions),
+           iterative ? fmt::format("policy iteration: {} improvements, {} evaluation sweeps",
+                                   r.improvements, sweeps)
+                     : fmt::format("policy iteration: {} improvements, {} exact solves",
+                                   r.improvements, r.iterations),
+           r.converged};
+  } else if (method == "modified-policy-iteration") {
+    const int rounds = std::max(1, budget / 5);
+    tab::ModifiedPolicyIterationResult r = tab::modified_policy_iteration(
+        mdp, {.gamma = gamma, .sweeps = 5, .theta = theta, .max_iterations = rounds});
+    budget_spent = r.iterations >= rounds;
+    sol = {std::move(r.values), std::move(r.optimal_actions),
+           fmt::format("modified policy iteration (k = 5): {} rounds, {} sweeps", r.iterations,
+                       r.sweeps),
+           r.converged};
+  } else if (method == "q-value-iteration") {
+    tab::QValueIterationResult r =
+        tab::q_value_iteration(mdp, {.gamma = gamma, .theta = theta, .max_sweeps = budget});
+    budget_spent = r.sweeps >= budget;
+    sol = {std::move(r.values), std::move(r.optimal_actions),
+           fmt::format("Q-value iteration: {} sweeps{} max |ΔQ| < {:g}", r.sweeps,
+                       r.converged ? " to" : ", not yet", theta),
+           r.converged};
+  } else {
+    throw rl::InvalidOption(fmt::format("--method: unknown method '{}'", method));
+  }
+  if (!sol.converged) {
+    sol.how += budget_spent ? fmt::format(" (stopped at the budget of {} sweeps, --budget)", budget)
+                            : std::string(" (did NOT converge)");
+  }
+  return sol;
+}
+
+// --- Section 2 ---------------------------------------------------------------------------------
+
+GridworldFigure gridworld_figure(const SolveSettings& settings) {
+  const FiniteMdp mdp = rl::mdp::sutton_barto_gridworld_3_5();
+  const double gamma = 0.9;
+  return {.v_pi = tab::evaluate_policy_exact(mdp, TabularPolicy::uniform(mdp), gamma),
+          .optimal = solve_optimal(mdp, gamma, settings)};
+}
+
+// --- Section 3 ---------------------------------------------------------------------------------
+
+Comparison compare_methods(const FiniteMdp& mdp, const ComparisonSettings& settings,
+                           const SweepTrace& trace, const SweepProgress& progress) {
+  const double gamma = settings.gamma;
+  const double theta = settings.theta;
+  const long long pairs = mdp.num_pairs();
+  Comparison cmp;
+  const int budget = cmp.budget_sweeps = budget_sweeps(settings.budget, mdp);  // per method
+  std::vector<MethodRun>& runs = cmp.runs;
+
+  auto value_run = [&](const std::string& name, const std::string& short_name, tab::SweepMode mode,
+                       tab::InitialValues initial) {
+    MethodRun run{.method = name, .short_name = short_name};
+    Values previous = Values::Zero(mdp.num_states());
+    tab::SweepObserver traced;
+    if (trace && mode == tab::SweepMode::Synchronous && initial == tab::InitialValues::Zero) {
+      traced = [&](const tab::SweepInfo& info) {
+        trace({.sweep = info.sweep, .delta = info.delta, .before = previous, .after = info.values});
+        previous = info.values;
+      };
+    }
+    const auto start = Clock::now();
+    tab::ValueIterationResult r = tab::value_iteration(
+        mdp,
+        {.gamma = gamma, .theta = theta, .max_sweeps = budget, .mode = mode, .initial = initial},
+        chain(progress_of(progress, short_name, budget), traced));
+    run.ms = ms_since(start);
+    run.iterations = run.sweeps = r.sweeps;
+    run.backups = r.backups_per_sweep * r.sweeps;
+    take(run, r);
+    run.budget_spent = !r.converged && r.sweeps >= budget;
+    runs.push_back(std::move(run));
+  };
+  value_run("value iteration, synchronous", "VI", tab::SweepMode::Synchronous,
+            tab::InitialValues::Zero);
+  value_run("value iteration, in place", "VI in place", tab::SweepMode::InPlace,
+            tab::InitialValues::Zero);
+  value_run("value iteration, V₀ = max_a r", "VI from max r", tab::SweepMode::Synchronous,
+            tab::InitialValues::MaxReward);
+  {
+    MethodRun run{.method = "Q-value iteration", .short_name = "Q-VI"};
+    const auto start = Clock::now();
+    tab::QValueIterationResult r =
+        tab::q_value_iteration(mdp, {.gamma = gamma, .theta = theta, .max_sweeps = budget},
+                               progress_of(progress, run.short_name, budget));
+    run.ms = ms_since(start);
+    run.iterations = run.sweeps = r.sweeps;
+    run.backups = pairs * r.sweeps;
+    take(run, r);
+    run.budget_spent = !r.converged && r.sweeps >= budget;
+    runs.push_back(std::move(run));
+  }
+  cmp.too_large = mdp.num_states() > kExactSolveLimit;
+  for (const tab::EvaluationMethod evaluation :
+       {tab::EvaluationMethod::Exact, tab::EvaluationMethod::Iterative,
+        tab::EvaluationMethod::Modified}) {
+    const bool exact = evaluation == tab::EvaluationMethod::Exact;
+    const bool modified = evaluation == tab::EvaluationMethod::Modified;
+    MethodRun run{.method = exact      ? "policy iteration, exact solve"
+                            : modified ? "policy iteration, modified"
+                                       : "policy iteration, in place",
+                  .short_name = exact      ? "PI exact"
+                                : modified ? "PI modified"
+                                           : "PI (evaluation sweeps)"};
+    if (exact && cmp.too_large) {
+      run.note = "too large";  // the lesson says why under the table
+      runs.push_back(std::move(run));
+      continue;
+    }
+    try {
+      const auto start = Clock::now();
+      tab::PolicyIterationResult r = tab::policy_iteration(
+          mdp,
+          {.gamma = gamma,
+           .evaluation = evaluation,
+           .theta = std::min(theta, 1e-8),
+           .max_sweeps = budget,
+           .max_total_sweeps = budget},
+          {}, exact ? tab::SweepObserver{} : progress_of(progress, run.short_name, budget));
+      run.ms = ms_since(start);
+      run.iterations = r.iterations;
+      run.improvements = r.improvements;
+      for (int s : r.sweeps_per_iteration) run.sweeps += s;
+      run.backups = exact ? 0 : pairs * run.sweeps;  // the LU solve does no backups
+      take(run, r);
+      run.budget_spent = !exact && !r.converged && run.sweeps >= budget;
+      runs.push_back(std::move(run));
+    } catch (const rl::InvalidModel& e) {
+      cmp.pi_error = e.what();
+    }
+  }
+  {
+    MethodRun run{.method = "modified PI, k = 5 sweeps", .short_name = "modified PI, k = 5"};
+    const auto start = Clock::now();
+    const int rounds = std::max(1, budget / 5);  // 5 sweeps a round
+    tab::ModifiedPolicyIterationResult r = tab::modified_policy_iteration(
+        mdp, {.gamma = gamma, .sweeps = 5, .theta = theta, .max_iterations = rounds},
+        progress_of(progress, run.short_name, budget));
+    run.ms = ms_since(start);
+    run.iterations = r.iterations;
+    run.sweeps = r.sweeps;
+    run.backups = pairs * r.sweeps;
+    take(run, r);
+    run.budget_spent = !r.converged && r.iterations >= rounds;
+    runs.push_back(std::move(run));
+  }
+
+  // v* to compare with: the exact policy-iteration result when there is one, else that of
+  // modified policy iteration (v of a stable policy to θ), else a tight VI within the budget.
+  auto converged_run = [&](const std::string& method) {
+    return std::find_if(runs.begin(), runs.end(), [&](const MethodRun& run) {
+      return run.method == method && run.converged;
+    });
+  };
+  if (const auto exact_pi = converged_run("policy iteration, exact solve");
+      exact_pi != runs.end()) {
+    cmp.v_star = exact_pi->values;
+  } else if (const auto modified_pi = converged_run("policy iteration, modified");
+             modified_pi != runs.end()) {
+    cmp.v_star = modified_pi->values;
+  } else {
+    tab::ValueIterationResult r =
+        tab::value_iteration(mdp, {.gamma = gamma, .theta = kTightTheta, .max_sweeps = budget},
+                             progress_of(progress, "v* for the table", budget));
+    cmp.v_star = std::move(r.values);
+    cmp.v_star_known = r.converged;
+  }
+  const tab::ActionSets best = tab::improve_policy(mdp, cmp.v_star, gamma, 1e-6).actions;
+  for (MethodRun& run : runs) {
+    if (!run.note.empty()) continue;
+    run.error = (run.values - cmp.v_star).lpNorm<Eigen::Infinity>();
+    run.optimal = run.converged && takes_only(run.actions, best);
+  }
+  return cmp;
+}
+
+// --- Section 4 ---------------------------------------------------------------------------------
+
+GamblerFigure gambler_figure(const GamblerSettings& settings) {
+  const FiniteMdp mdp = rl::mdp::gamblers_problem({.p_heads = settings.p_heads, .goal = 100});
+  GamblerFigure fig;
+  tab::ValueIteration vi(mdp, {.gamma = 1.0, .theta = settings.theta});
+  auto snapshot = [&] {
+    std::vector<double> y;
+    for (int s = 1; s < 100; ++s) y.push_back(vi.values()[s]);
+    fig.sweeps.push_back({.sweep = vi.sweeps(), .values = std::move(y)});
+  };
+  const std::vector<int>& shown = settings.shown_sweeps;
+  double delta = 1.0;
+  while (delta >= settings.theta && vi.sweeps() < 100'000) {
+    delta = vi.sweep();
+    if (std::find(shown.begin(), shown.end(), vi.sweeps()) != shown.end()) snapshot();
+  }
+  snapshot();
+  fig.values = vi.values();
+  fig.stakes = tab::improve_policy(mdp, vi.values(), 1.0, 1e-9).actions;
+  fig.smallest_stake.assign(101, 0);
+  for (State s = 1; s < 100; ++s) {
+    if (fig.stakes[s].size() > 1) ++fig.several;
+    fig.smallest_stake[static_cast<std::size_t>(s)] = fig.stakes[s].front();
+  }
+  return fig;
+}
+
+// --- Section 5 ---------------------------------------------------------------------------------
+
+int JacksFigure::move(std::size_t k, int cars_1, int cars_2) const {
+  return moves[k][static_cast<std::size_t>(rl::mdp::jacks_state(cars_1, cars_2, options.max_cars))];
+}
+
+double JacksFigure::value(int cars_1, int cars_2) const {
+  return values[rl::mdp::jacks_state(cars_1, cars_2, options.max_cars)];
+}
+
+JacksFigure jacks_figure(const rl::mdp::JacksCarRentalOptions& options) {
+  JacksFigure fig;
+  fig.options = options;
+  const auto build_start = Clock::now();
+  const FiniteMdp mdp = rl::mdp::jacks_car_rental(options);
+  fig.build_ms = ms_since(build_start);
+  fig.outcomes = mdp.num_outcomes();
+  const std::vector<Action> nothing(static_cast<std::size_t>(mdp.num_states()),
+                                    rl::mdp::jacks_action(0, options.max_move));
+  const auto start = Clock::now();
+  tab::PolicyIterationResult r =
+      tab::policy_iteration(mdp, {.gamma = 0.9}, TabularPolicy::deterministic(mdp, nothing),
+                            [&](const tab::PolicyIterationStep& step) {
+                              std::vector<int> moves;
+                              for (State s = 0; s < mdp.num_states(); ++s) {
+                                moves.push_back(move_of(mdp, step.policy, s, options.max_move));
+                              }
+                              fig.moves.push_back(std::move(moves));
+                            });
+  fig.solve_ms = ms_since(start);
+  fig.values = std::move(r.values);
+  fig.improvements = r.improvements;
+  fig.evaluations = r.iterations;
+  return fig;
+}
+
+// --- Section 6 ---------------------------------------------------------------------------------
+
+FrozenLakeFigure frozen_lake_figure(double gamma, const SolveSettings& settings) {
+  const FiniteMdp mdp = frozen_lake_4x4();
+  return {.gamma = gamma,
+          .start = most_likely_start(mdp),
+          .optimal = solve_optimal(mdp, gamma, settings)};
+}
+
+}  // namespace rl::lessons
