@@ -7,15 +7,17 @@
 // against Dyna-Q, updates until the greedy path is optimal (Example 8.4). `--map FILE` runs the
 // first two sections on any gridworld map.
 //
-// Averaged experiments run on --threads threads. Run r of a curve draws from its own stream
-// derive_seed(derive_seed(seed, curve), r) and the runs are summed in run order, so the numbers
-// do not depend on the thread count.
+// Each section is a function that computes (declared in lesson_dyna.hpp, tested in
+// tests/lessons/lesson_dyna_test.cpp) and one that prints. Averaged experiments run on --threads
+// threads. Run r of a curve draws from its own stream derive_seed(derive_seed(seed, curve), r)
+// and the runs are summed in run order, so the numbers do not depend on the thread count.
+#include "lessons/lesson_dyna.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,13 +52,6 @@ namespace {
 using rl::Action;
 using rl::Rng;
 using rl::State;
-using rl::cli::block_width;
-using rl::cli::fill_each_run;
-using rl::cli::learned_arrows;
-using rl::cli::mean_of_runs;
-using rl::cli::number;
-using rl::cli::print_blocks;
-using rl::cli::state_values;
 using rl::mdp::FiniteMdp;
 using rl::mdp::MdpEnvironment;
 using rl::tabular::DynaQ;
@@ -65,18 +60,6 @@ using rl::tabular::PrioritizedSweeping;
 using rl::tabular::Update;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-struct Settings {
-  int episodes = 50;        // Figure 8.2: episodes per run
-  int runs = 30;            // runs of every averaged curve (Figure 8.2: 30)
-  double alpha = kNaN;      // NaN: 0.1 on the Dyna maze (the book's), 1 on the other mazes
-  double epsilon = 0.1;     // ε of every agent's ε-greedy behaviour
-  double gamma = kNaN;      // NaN: the problem's own (0.95 for every maze here)
-  std::string map_file;     // --map FILE: Figures 8.2 and 8.3 on this map
-  int planning_steps = -1;  // −1: each figure's own n (0, 5, 50 / 10 / 50 / 5)
-  double kappa = kNaN;      // NaN: κ = 1e-4 (blocking maze), 1e-3 (shortcut maze)
-  int threads = 2;
-};
 
 // Curves, numbered for their random streams.
 enum Curve : std::uint64_t {
@@ -87,33 +70,8 @@ enum Curve : std::uint64_t {
   kSweeping = 500,
 };
 
-// The problem of the first two sections: the Dyna maze, or a map.
-struct Problem {
-  FiniteMdp mdp;
-  double gamma = 0.95;
-  int max_steps = 100000;  // per episode, a guard against episodes that never end
-  bool stochastic = false;
-  std::vector<std::string> warnings;
-  bool is_dyna_maze = true;  // not a --map
-};
-
-// ---------------------------------------------------------------------------------------------
-// Helpers
-
-// Text with Greek letters and symbols, spelled in ASCII with --ascii.
-std::string styled(const rl::cli::Output& out, std::string s) {
-  if (out.style().unicode) return s;
-  for (std::size_t at = s.find("κ√τ"); at != std::string::npos; at = s.find("κ√τ", at)) {
-    s.replace(at, std::string("κ√τ").size(), "kappa sqrt(tau)");
-  }
-  for (std::size_t at = s.find("κ"); at != std::string::npos; at = s.find("κ", at)) {
-    s.replace(at, std::string("κ").size(), "kappa");
-  }
-  return rl::text::to_ascii(s);
-}
-
-Rng run_rng(const rl::cli::Output& out, std::uint64_t curve, int run) {
-  return Rng(rl::derive_seed(rl::derive_seed(out.seed(), curve), static_cast<std::uint64_t>(run)));
+Rng run_rng(std::uint64_t seed, std::uint64_t curve, int run) {
+  return Rng(rl::derive_seed(rl::derive_seed(seed, curve), static_cast<std::uint64_t>(run)));
 }
 
 // The states with d0(s) > 0.
@@ -139,380 +97,6 @@ int greedy_path_length(const FiniteMdp& mdp, const rl::mdp::ActionValues& q, Sta
   }
   return -1;
 }
-
-// The map alone: labels, walls and terminals, no arrows.
-std::string layout(const FiniteMdp& mdp, const std::string& title, const rl::text::Style& style) {
-  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
-  const std::vector<std::uint16_t> none(static_cast<std::size_t>(shape.rows * shape.cols), 0);
-  return rl::text::render_policy_grid(shape, none, title, style);
-}
-
-// A trace line's labels: state names and arrows for the move actions.
-rl::tabular::TraceLabels trace_labels(const rl::cli::Output& out, const FiniteMdp& mdp) {
-  return {.state = [&mdp](State s) { return mdp.state_name(s); },
-          .action =
-              [&mdp, &out](Action a) {
-                const std::string name = mdp.action_name(a);
-                if (name == "up") return std::string(out.glyph("↑", "^"));
-                if (name == "down") return std::string(out.glyph("↓", "v"));
-                if (name == "left") return std::string(out.glyph("←", "<"));
-                if (name == "right") return std::string(out.glyph("→", ">"));
-                return name;
-              },
-          .unicode = out.style().unicode,
-          .precision = 4};
-}
-
-// ---------------------------------------------------------------------------------------------
-// Example 8.1, Figure 8.2: steps per episode for n = 0, 5, 50
-
-std::vector<int> figure_8_2_planning(const Settings& s) {
-  if (s.planning_steps < 0) return {0, 5, 50};
-  if (s.planning_steps == 0) return {0};
-  return {0, s.planning_steps};
-}
-
-// Steps per episode of Dyna-Q, the mean over `runs` runs (run r of curve n draws from the stream
-// of n planning steps), and how many episodes were cut at max_steps.
-struct StepsCurve {
-  std::vector<double> mean;
-  int truncated = 0;
-};
-
-StepsCurve steps_per_episode(const rl::cli::Output& out, const FiniteMdp& mdp,
-                             const rl::tabular::DynaQOptions& options, int runs, int episodes,
-                             int max_steps, int threads) {
-  std::vector<int> truncated_per_run(static_cast<std::size_t>(runs), 0);
-  StepsCurve c;
-  c.mean = mean_of_runs(runs, episodes, threads, [&](int r, std::vector<double>& steps) {
-    MdpEnvironment env(mdp);
-    Rng rng =
-        run_rng(out, kStepsPerEpisode + static_cast<std::uint64_t>(options.planning_steps), r);
-    DynaQ agent(env, options);
-    for (int e = 0; e < episodes; ++e) {
-      const rl::tabular::EpisodeStats stats =
-          rl::tabular::run_episode(env, agent, rng, {.max_steps = max_steps});
-      steps[static_cast<std::size_t>(e)] = stats.steps;
-      if (stats.truncated) ++truncated_per_run[static_cast<std::size_t>(r)];
-    }
-  });
-  for (const int t : truncated_per_run) c.truncated += t;
-  return c;
-}
-
-// A steps-per-episode curve from episode 2 on, as the book draws Figure 8.2.
-rl::text::Series from_episode_2(const std::string& name, const std::vector<double>& curve) {
-  rl::text::Series line{.name = name, .y = {}, .x = {}};
-  for (std::size_t e = 1; e < curve.size(); ++e) {
-    line.x.push_back(static_cast<double>(e + 1));
-    line.y.push_back(curve[e]);
-  }
-  return line;
-}
-
-void print_steps_per_episode(rl::cli::Output& out, const Problem& p, const Settings& s,
-                             double alpha) {
-  const std::vector<int> ns = figure_8_2_planning(s);
-  std::string n_list;
-  for (const int n : ns) n_list += (n_list.empty() ? "" : ", ") + std::to_string(n);
-  out.heading("Dyna-Q: steps per episode (S&B Example 8.1, Figure 8.2)");
-  if (p.is_dyna_maze) {
-    out.line(fmt::format("  {}: from S to G, +1 on reaching G and 0 otherwise.", p.mdp.name()));
-  } else {
-    out.line(fmt::format("  {}:", p.mdp.name()));
-    out.line("  from the start to a terminal cell, with the map's rewards.");
-  }
-  out.line("  Q starts at 0 and ties are broken at random.");
-  out.line(styled(out, fmt::format("  γ = {}, α = {}, ε = {}; {} episodes, mean of {} runs; "
-                                   "n = {} planning steps.",
-                                   number(p.gamma), number(alpha), number(s.epsilon), s.episodes,
-                                   s.runs, n_list)));
-  out.line();
-  out.formula(styled(out,
-                     "direct RL:  Q(S,A) ← Q(S,A) + α [ R + γ max_a Q(S′,a) − Q(S,A) ]     (6.8)\n"
-                     "    model:      Model(S,A) ← R, S′           (the world is deterministic)\n"
-                     "    planning:   n times: S ← a random observed state, A ← an action taken "
-                     "in S,\n"
-                     "                R, S′ ← Model(S,A),  and the same Q-learning update"));
-
-  std::vector<std::vector<double>> curves;
-  int truncated = 0;
-  for (const int n : ns) {
-    const StepsCurve c = steps_per_episode(
-        out, p.mdp, {.alpha = alpha, .gamma = p.gamma, .epsilon = s.epsilon, .planning_steps = n},
-        s.runs, s.episodes, p.max_steps, s.threads);
-    curves.push_back(c.mean);
-    truncated += c.truncated;
-  }
-
-  std::vector<rl::text::Series> series;
-  for (std::size_t k = 0; k < ns.size(); ++k) {
-    series.push_back(from_episode_2(fmt::format("{} planning steps", ns[k]), curves[k]));
-  }
-  if (s.episodes >= 2) {
-    out.chart(series, {.title = fmt::format("Steps per episode (episodes 2-{}, mean of {} runs)",
-                                            s.episodes, s.runs),
-                       .x_label = "episode",
-                       .y_label = "steps per episode",
-                       .height = 14});
-  }
-
-  rl::text::Table table;
-  table.title = "Mean steps per episode (Figure 8.2)";
-  table.row_label_header = "episode";
-  for (const int n : ns) table.columns.push_back(fmt::format("n = {}", n));
-  table.default_precision = 1;
-  for (const int e : {1, 2, 3, 4, 5, 10, 20, 30, 40, 50, 100, 200, 500, 1000}) {
-    if (e > s.episodes) break;
-    std::vector<rl::text::Cell> row;
-    for (std::size_t k = 0; k < ns.size(); ++k) row.emplace_back(curves[k][e - 1]);
-    table.add_row(std::to_string(e), std::move(row));
-  }
-  if (s.episodes > 50 && s.episodes != 100 && s.episodes != 200 && s.episodes != 500 &&
-      s.episodes != 1000) {
-    std::vector<rl::text::Cell> row;
-    for (std::size_t k = 0; k < ns.size(); ++k) row.emplace_back(curves[k].back());
-    table.add_row(std::to_string(s.episodes), std::move(row));
-  }
-  out.table(table);
-  if (truncated > 0) {
-    out.line(fmt::format("  {} episodes were cut at the {}-step limit.", truncated, p.max_steps));
-  }
-  out.pause("Figure 8.2");
-}
-
-// ---------------------------------------------------------------------------------------------
-// Figure 8.3: the greedy policies after two episodes; the learned values at the end
-
-void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, double alpha) {
-  const int n = s.planning_steps > 0 ? s.planning_steps : 50;
-  const int shown = std::min(2, s.episodes);
-  out.heading("Policies of a non-planning and a planning agent (S&B Figure 8.3)");
-  out.line(
-      fmt::format("  One run each, n = 0 and n = {}, the settings above. Arrows show the "
-                  "greedy actions, none where",
-                  n));
-  out.line(
-      fmt::format("  all of a state's action values are still equal. Both then learn on "
-                  "to episode {}{}.",
-                  s.episodes, out.options().step ? " (--step: a picture per episode)" : ""));
-  if (out.trace()) {
-    out.line(
-        fmt::format("  --trace: every update of the first {} episodes, real and planned.", shown));
-  }
-  out.line();
-
-  MdpEnvironment env0(p.mdp);
-  MdpEnvironment envn(p.mdp);
-  Rng rng0 = run_rng(out, kPolicies, 0);
-  Rng rngn = run_rng(out, kPolicies, 1);
-  DynaQ plain(env0, {.alpha = alpha, .gamma = p.gamma, .epsilon = s.epsilon, .planning_steps = 0});
-  DynaQ planner(envn,
-                {.alpha = alpha, .gamma = p.gamma, .epsilon = s.epsilon, .planning_steps = n});
-  const rl::tabular::TraceLabels labels = trace_labels(out, p.mdp);
-  bool tracing = out.trace();
-  // The planning updates of a step happen inside update(), before the loop reports the real
-  // one: keep them and print them after it, in the order of the book's box.
-  std::vector<std::string> planned;
-  planner.set_planning_observer([&](const Update& u) {
-    if (tracing) planned.push_back("      plan  " + rl::tabular::format_update(u, labels));
-  });
-  auto trace_real = [&](std::string who) {
-    return [&, who = std::move(who)](const rl::tabular::StepInfo& info) {
-      if (!tracing) return;
-      out.line(fmt::format("  {} real  {}", who, rl::tabular::format_update(info.update, labels)));
-      for (const std::string& line : planned) out.line(line);
-      planned.clear();
-    };
-  };
-  const rl::text::GridShape shape = rl::cli::grid_shape(p.mdp);
-  auto policies = [&](int episode, int steps0, int stepsn) {
-    print_blocks(
-        out,
-        {out.policy_grid_block(shape, learned_arrows(p.mdp, plain.q(), 0.0),
-                               fmt::format("n = 0 after episode {} ({} steps)", episode, steps0),
-                               rl::cli::policy_cells(p.mdp, learned_arrows(p.mdp, plain.q(), 0.0))),
-         out.policy_grid_block(
-             shape, learned_arrows(p.mdp, planner.q(), 0.0),
-             fmt::format("n = {} after episode {} ({} steps)", n, episode, stepsn),
-             rl::cli::policy_cells(p.mdp, learned_arrows(p.mdp, planner.q(), 0.0)))},
-        {.gap = 4});
-  };
-  for (int e = 1; e <= s.episodes; ++e) {
-    tracing = out.trace() && e <= shown;
-    if (tracing) out.line(fmt::format("episode {}, n = 0:", e));
-    const int steps0 = rl::tabular::run_episode_with(env0, plain, rng0, trace_real("n=0"),
-                                                     {.max_steps = p.max_steps}, e - 1)
-                           .steps;
-    if (tracing) out.line(fmt::format("episode {}, n = {}:", e, n));
-    const int stepsn =
-        rl::tabular::run_episode_with(envn, planner, rngn, trace_real(fmt::format("n={}", n)),
-                                      {.max_steps = p.max_steps}, e - 1)
-            .steps;
-    if (e == shown || out.options().step) {
-      policies(e, steps0, stepsn);
-      out.pause(fmt::format("episode {}", e));
-    }
-  }
-  tracing = false;
-
-  // The learned values and policy of the planning agent, with fewer digits if the grid is wide.
-  const std::string title = styled(
-      out, fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n, s.episodes));
-  const std::vector<double> values =
-      rl::cli::values_on_grid(p.mdp, state_values(p.mdp, planner.q()));
-  const std::vector<std::uint16_t> arrows = learned_arrows(p.mdp, planner.q(), 0.0);
-  out.grid_csv(
-      fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n, s.episodes),
-      rl::cli::value_policy_cells(p.mdp, state_values(p.mdp, planner.q()), arrows));
-  std::string picture;
-  for (int precision = 3; precision >= 0; --precision) {
-    picture = rl::text::render_value_policy_grid(
-        shape, values, arrows, {.title = title, .precision = precision, .heat = true}, out.style());
-    if (block_width(picture) <= 100) break;
-  }
-  if (block_width(picture) <= 100) {
-    out.print(picture);
-  } else {
-    out.line(
-        fmt::format("  ({} columns are too many to draw the values in 100 columns.)", shape.cols));
-  }
-  out.line();
-  out.line(styled(out, fmt::format("  {} Q backups for n = {} ({} real steps), {} for n = 0.",
-                                   planner.updates(), n, planner.real_steps(), plain.updates())));
-  out.line();
-  out.pause("Figure 8.3");
-}
-
-// ---------------------------------------------------------------------------------------------
-// Examples 8.2 and 8.3, Figures 8.4 and 8.5: a world that changes
-
-struct ChangingMaze {
-  bool blocking;  // Example 8.2; otherwise the shortcut maze of Example 8.3
-  int total_steps;
-  int switch_step;
-  int planning_steps;
-  double kappa;
-};
-
-void print_changing_maze(rl::cli::Output& out, const ChangingMaze& m, const Settings& s,
-                         double alpha) {
-  using rl::mdp::DynaMazeVariant;
-  const FiniteMdp before = rl::mdp::dyna_maze(m.blocking ? DynaMazeVariant::blocking_before
-                                                         : DynaMazeVariant::shortcut_before);
-  const FiniteMdp after = rl::mdp::dyna_maze(m.blocking ? DynaMazeVariant::blocking_after
-                                                        : DynaMazeVariant::shortcut_after);
-  const double gamma = std::isnan(s.gamma) ? before.gamma() : s.gamma;
-  const std::string what = m.blocking ? "blocking maze (S&B Example 8.2, Figure 8.4)"
-                                      : "shortcut maze (S&B Example 8.3, Figure 8.5)";
-  out.heading("Dyna-Q and Dyna-Q+ on the " + what);
-  out.line(
-      fmt::format("  From S to G, +1 at G, {} time steps, episode after episode. After "
-                  "step {} the wall moves:",
-                  m.total_steps, m.switch_step));
-  out.line(m.blocking ? "  the short way round on the right is blocked, a longer one opens on "
-                        "the left."
-                      : "  a shortcut opens on the right, and the long way on the left stays "
-                        "open.");
-  out.line(styled(out, fmt::format("  n = {}, α = {} (the maze is deterministic), ε = {}, γ = {}, "
-                                   "κ = {};",
-                                   m.planning_steps, number(alpha), number(s.epsilon),
-                                   number(gamma), number(m.kappa))));
-  out.line(
-      fmt::format("  mean of {} runs. (The switch waits for the episode under way to end: "
-                  "the agent may stand",
-                  s.runs));
-  out.line("  where the new wall goes.)");
-  out.line();
-  out.formula(styled(out,
-                     "Dyna-Q+:  Q(S,A) ← Q(S,A) + α [ R + κ√τ + γ max_a Q(S′,a) − Q(S,A) ]"
-                     "\n"
-                     "    τ = time steps since (S,A) was last tried for real. Actions never "
-                     "tried in an observed\n"
-                     "    state are planned too, as leading back to it with reward 0 (the "
-                     "book's footnote)."));
-  print_blocks(
-      out,
-      {layout(before, fmt::format("steps 1-{}", m.switch_step), out.style()),
-       layout(after, fmt::format("steps {}-{}", m.switch_step + 1, m.total_steps), out.style())},
-      {.gap = 4});
-
-  const rl::tabular::ChangingEnvironmentOptions change{.total_steps = m.total_steps,
-                                                       .switch_step = m.switch_step};
-  const std::uint64_t curve = m.blocking ? kBlocking : kShortcut;
-  // Every action is legal in every state for the agents: a wall cell of one maze is a free cell
-  // of the other (the mazes share their state numbers), and the agents keep their tables.
-  const int states = before.num_states();
-  const int actions = before.num_actions();
-  const std::vector<double> dyna =
-      mean_of_runs(s.runs, m.total_steps, s.threads, [&](int r, std::vector<double>& result) {
-        MdpEnvironment env_before(before);
-        MdpEnvironment env_after(after);
-        Rng rng = run_rng(out, curve, r);
-        DynaQ agent(states, actions,
-                    {.alpha = alpha,
-                     .gamma = gamma,
-                     .epsilon = s.epsilon,
-                     .planning_steps = m.planning_steps});
-        result =
-            rl::tabular::cumulative_reward_with_change(env_before, env_after, agent, rng, change);
-      });
-  const std::vector<double> plus =
-      mean_of_runs(s.runs, m.total_steps, s.threads, [&](int r, std::vector<double>& result) {
-        MdpEnvironment env_before(before);
-        MdpEnvironment env_after(after);
-        Rng rng = run_rng(out, curve + 1, r);
-        DynaQPlus agent(states, actions,
-                        {.alpha = alpha,
-                         .gamma = gamma,
-                         .epsilon = s.epsilon,
-                         .planning_steps = m.planning_steps,
-                         .kappa = m.kappa});
-        result =
-            rl::tabular::cumulative_reward_with_change(env_before, env_after, agent, rng, change);
-      });
-
-  // Every 10th step (and the last) is plenty for a chart 90 columns wide.
-  auto thin = [&](const std::vector<double>& y, const std::string& name) {
-    rl::text::Series line{.name = name, .y = {}, .x = {}};
-    for (int t = 0; t < m.total_steps; ++t) {
-      if ((t + 1) % 10 != 0 && t + 1 != m.total_steps) continue;
-      line.x.push_back(t + 1);
-      line.y.push_back(y[static_cast<std::size_t>(t)]);
-    }
-    return line;
-  };
-  out.chart({thin(dyna, "Dyna-Q"), thin(plus, "Dyna-Q+")},
-            {.title = fmt::format("Cumulative reward on the {} maze (mean of {} runs)",
-                                  m.blocking ? "blocking" : "shortcut", s.runs),
-             .x_label = "time steps",
-             .y_label = "cumulative reward",
-             .height = 14});
-
-  rl::text::Table table;
-  table.title =
-      fmt::format("Cumulative reward on the {} maze", m.blocking ? "blocking" : "shortcut");
-  table.row_label_header = "agent";
-  table.columns = {fmt::format("at step {}", m.switch_step),
-                   fmt::format("at step {}", m.total_steps),
-                   fmt::format("last {} steps", std::min(1000, m.total_steps))};
-  table.default_precision = 1;
-  const std::size_t last = static_cast<std::size_t>(m.total_steps - 1);
-  const std::size_t window_start = static_cast<std::size_t>(m.total_steps - 1000);
-  auto row = [&](const std::vector<double>& y) {
-    const double at_switch =
-        m.switch_step > 0 ? y[static_cast<std::size_t>(m.switch_step - 1)] : 0.0;
-    const double before_window = m.total_steps > 1000 ? y[window_start - 1] : 0.0;
-    return std::vector<rl::text::Cell>{at_switch, y[last], y[last] - before_window};
-  };
-  table.add_row("Dyna-Q", row(dyna));
-  table.add_row("Dyna-Q+", row(plus));
-  out.table(table);
-  out.pause(m.blocking ? "Figure 8.4" : "Figure 8.5");
-}
-
-// ---------------------------------------------------------------------------------------------
-// Example 8.4: prioritized sweeping against Dyna-Q
 
 // The Dyna maze at a finer grid: every cell becomes rows × cols cells (S at the top left of its
 // block, G at the top right of its block, the maze's corner).
@@ -550,12 +134,580 @@ double median_of_runs(std::vector<double> counts) {
   return 0.5 * (counts[n / 2 - 1] + upper);  // NaN if either is
 }
 
-void print_prioritized_sweeping(rl::cli::Output& out, const Settings& s, double alpha) {
-  const int n = s.planning_steps > 0 ? s.planning_steps : 5;
-  const int runs = s.runs;
-  constexpr int kMaxEpisodes = 5000;
-  std::vector<std::pair<int, int>> scales = {{1, 1}, {1, 2}, {2, 2}};
-  if (out.quick()) scales.resize(2);
+}  // namespace
+
+namespace rl::lessons {
+
+// ---------------------------------------------------------------------------------------------
+// Example 8.1, Figure 8.2: steps per episode for n = 0, 5, 50
+
+std::vector<DynaStepsCurve> dyna_steps_figure(const FiniteMdp& maze,
+                                              const DynaStepsSettings& settings) {
+  std::vector<DynaStepsCurve> curves;
+  for (const int n : settings.planning_steps) {
+    const tabular::DynaQOptions options{.alpha = settings.alpha,
+                                        .gamma = settings.gamma,
+                                        .epsilon = settings.epsilon,
+                                        .planning_steps = n};
+    std::vector<int> truncated_per_run(static_cast<std::size_t>(settings.runs), 0);
+    DynaStepsCurve c{.planning_steps = n, .mean_steps = {}, .truncated = 0};
+    c.mean_steps = cli::mean_of_runs(
+        settings.runs, settings.episodes, settings.threads, [&](int r, std::vector<double>& steps) {
+          MdpEnvironment env(maze);
+          Rng rng = run_rng(settings.seed, kStepsPerEpisode + static_cast<std::uint64_t>(n), r);
+          DynaQ agent(env, options);
+          for (int e = 0; e < settings.episodes; ++e) {
+            const tabular::EpisodeStats stats =
+                tabular::run_episode(env, agent, rng, {.max_steps = settings.max_steps});
+            steps[static_cast<std::size_t>(e)] = stats.steps;
+            if (stats.truncated) ++truncated_per_run[static_cast<std::size_t>(r)];
+          }
+        });
+    for (const int t : truncated_per_run) c.truncated += t;
+    curves.push_back(std::move(c));
+  }
+  return curves;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 8.3: the greedy policies after two episodes; the learned values at the end
+
+DynaPolicies dyna_policies(const FiniteMdp& maze, const DynaPoliciesSettings& settings,
+                           const DynaPoliciesObserver& observer) {
+  const int n = settings.planning_steps;
+  MdpEnvironment env0(maze);
+  MdpEnvironment envn(maze);
+  Rng rng0 = run_rng(settings.seed, kPolicies, 0);
+  Rng rngn = run_rng(settings.seed, kPolicies, 1);
+  DynaQ plain(env0, {.alpha = settings.alpha,
+                     .gamma = settings.gamma,
+                     .epsilon = settings.epsilon,
+                     .planning_steps = 0});
+  DynaQ planner(envn, {.alpha = settings.alpha,
+                       .gamma = settings.gamma,
+                       .epsilon = settings.epsilon,
+                       .planning_steps = n});
+  bool tracing = false;
+  // The planning updates of a step happen inside update(), before the loop reports the real
+  // one: keep them and hand them over after it, in the order of the book's box.
+  std::vector<Update> planned;
+  planner.set_planning_observer([&](const Update& u) {
+    if (tracing) planned.push_back(u);
+  });
+  auto trace = [&](int episode, int planning_steps) {
+    return [&, episode, planning_steps](const tabular::StepInfo& info) {
+      if (!tracing) return;
+      observer.on_step(episode, planning_steps, info, planned);
+      planned.clear();
+    };
+  };
+
+  DynaPolicies result;
+  result.planning_steps = n;
+  result.shown_episode = settings.shown_episode;
+  for (int e = 1; e <= settings.episodes; ++e) {
+    tracing = observer.on_step && e <= observer.trace_episodes;
+    const int steps0 = tabular::run_episode_with(env0, plain, rng0, trace(e, 0),
+                                                 {.max_steps = settings.max_steps}, e - 1)
+                           .steps;
+    const int stepsn = tabular::run_episode_with(envn, planner, rngn, trace(e, n),
+                                                 {.max_steps = settings.max_steps}, e - 1)
+                           .steps;
+    if (e == settings.shown_episode) {
+      result.plain_q = plain.q();
+      result.planner_q = planner.q();
+      result.plain_steps = steps0;
+      result.planner_steps = stepsn;
+    }
+    if (observer.on_episode) observer.on_episode(e, plain.q(), steps0, planner.q(), stepsn);
+  }
+  result.planner_final_q = planner.q();
+  result.planner_updates = planner.updates();
+  result.planner_real_steps = planner.real_steps();
+  result.plain_updates = plain.updates();
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Examples 8.2 and 8.3, Figures 8.4 and 8.5: a world that changes
+
+ChangingMaze changing_maze_figure(const ChangingMazeSettings& settings) {
+  using mdp::DynaMazeVariant;
+  const FiniteMdp before = mdp::dyna_maze(settings.blocking ? DynaMazeVariant::blocking_before
+                                                            : DynaMazeVariant::shortcut_before);
+  const FiniteMdp after = mdp::dyna_maze(settings.blocking ? DynaMazeVariant::blocking_after
+                                                           : DynaMazeVariant::shortcut_after);
+  const State start = start_states(after).front();
+  const tabular::ChangingEnvironmentOptions change{.total_steps = settings.total_steps,
+                                                   .switch_step = settings.switch_step};
+  const std::uint64_t curve = settings.blocking ? kBlocking : kShortcut;
+  // Every action is legal in every state for the agents: a wall cell of one maze is a free cell
+  // of the other (the mazes share their state numbers), and the agents keep their tables.
+  const int states = before.num_states();
+  const int actions = before.num_actions();
+  struct Run {
+    std::vector<double> cumulative;
+    int greedy_steps = -1;
+  };
+  // `make_agent()` builds a fresh agent; run r draws from run r of `stream`.
+  auto runs_of = [&](const std::string& name, std::uint64_t stream, const auto& make_agent) {
+    const std::vector<Run> runs =
+        cli::for_each_run<Run>(settings.runs, settings.threads, [&](int r) {
+          MdpEnvironment env_before(before);
+          MdpEnvironment env_after(after);
+          Rng rng = run_rng(settings.seed, stream, r);
+          auto agent = make_agent();
+          Run run;
+          run.cumulative =
+              tabular::cumulative_reward_with_change(env_before, env_after, agent, rng, change);
+          run.greedy_steps = greedy_path_length(after, agent.q(), start);
+          return run;
+        });
+    ChangingMazeAgent agent{.name = name, .mean_cumulative = {}, .greedy_steps = {}};
+    std::vector<std::vector<double>> cumulative;
+    for (const Run& run : runs) {
+      cumulative.push_back(run.cumulative);
+      agent.greedy_steps.push_back(run.greedy_steps);
+    }
+    agent.mean_cumulative = cli::mean_of(cumulative);
+    return agent;
+  };
+  ChangingMaze result;
+  result.dyna_q = runs_of("Dyna-Q", curve, [&] {
+    return DynaQ(states, actions,
+                 {.alpha = settings.alpha,
+                  .gamma = settings.gamma,
+                  .epsilon = settings.epsilon,
+                  .planning_steps = settings.planning_steps});
+  });
+  result.dyna_q_plus = runs_of("Dyna-Q+", curve + 1, [&] {
+    return DynaQPlus(states, actions,
+                     {.alpha = settings.alpha,
+                      .gamma = settings.gamma,
+                      .epsilon = settings.epsilon,
+                      .planning_steps = settings.planning_steps,
+                      .kappa = settings.kappa});
+  });
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Example 8.4: prioritized sweeping against Dyna-Q
+
+std::vector<SweepingMaze> sweeping_figure(const SweepingSettings& settings) {
+  std::vector<SweepingMaze> result;
+  for (std::size_t k = 0; k < settings.scales.size(); ++k) {
+    const FiniteMdp maze = scaled_dyna_maze(settings.scales[k].first, settings.scales[k].second);
+    const State start = start_states(maze).front();
+    SweepingMaze m;
+    m.name = fmt::format("{}x{}", maze.grid()->rows, maze.grid()->cols);
+    m.states = maze.num_states();
+    m.shortest_path = mdp::steps_to_terminal(maze)[static_cast<std::size_t>(start)];
+    // The backups an agent has made when its greedy path from S is first as short as it can be,
+    // checked before each episode (NaN: not within max_episodes).
+    auto until_optimal = [&](auto& agent, MdpEnvironment& env, Rng& rng) {
+      for (int e = 0; e < settings.max_episodes; ++e) {
+        if (greedy_path_length(maze, agent.q(), start) == m.shortest_path) {
+          return static_cast<double>(agent.updates());
+        }
+        tabular::run_episode(env, agent, rng, {.max_steps = 1'000'000});
+      }
+      return kNaN;
+    };
+    const std::vector<std::vector<double>> counts = cli::fill_each_run(
+        settings.runs, 2, settings.threads, [&](int r, std::vector<double>& backups) {
+          MdpEnvironment env(maze);
+          Rng rng = run_rng(settings.seed, kSweeping + 10 * k, r);
+          DynaQ dyna(env, {.alpha = settings.alpha,
+                           .gamma = settings.gamma,
+                           .epsilon = settings.epsilon,
+                           .planning_steps = settings.planning_steps});
+          backups[0] = until_optimal(dyna, env, rng);
+          Rng rng_ps = run_rng(settings.seed, kSweeping + 10 * k + 1, r);
+          PrioritizedSweeping sweeping(env, {.alpha = settings.alpha,
+                                             .gamma = settings.gamma,
+                                             .epsilon = settings.epsilon,
+                                             .planning_steps = settings.planning_steps,
+                                             .theta = settings.theta});
+          backups[1] = until_optimal(sweeping, env, rng_ps);
+        });
+    for (const std::vector<double>& c : counts) {
+      m.dyna_q_backups.push_back(c[0]);
+      m.sweeping_backups.push_back(c[1]);
+    }
+    m.dyna_q_median = median_of_runs(m.dyna_q_backups);
+    m.sweeping_median = median_of_runs(m.sweeping_backups);
+    result.push_back(std::move(m));
+  }
+  return result;
+}
+
+}  // namespace rl::lessons
+
+// ---------------------------------------------------------------------------------------------
+// The lesson: settings from the command line, and the printing
+
+namespace {
+
+using rl::cli::block_width;
+using rl::cli::learned_arrows;
+using rl::cli::number;
+using rl::cli::print_blocks;
+using rl::cli::state_values;
+
+struct Settings {
+  int episodes = 50;        // Figure 8.2: episodes per run
+  int runs = 30;            // runs of every averaged curve (Figure 8.2: 30)
+  double alpha = kNaN;      // NaN: 0.1 on the Dyna maze (the book's), 1 on the other mazes
+  double epsilon = 0.1;     // ε of every agent's ε-greedy behaviour
+  double gamma = kNaN;      // NaN: the problem's own (0.95 for every maze here)
+  std::string map_file;     // --map FILE: Figures 8.2 and 8.3 on this map
+  int planning_steps = -1;  // −1: each figure's own n (0, 5, 50 / 10 / 50 / 5)
+  double kappa = kNaN;      // NaN: κ = 1e-4 (blocking maze), 1e-3 (shortcut maze)
+  int threads = 2;
+};
+
+// The problem of the first two sections: the Dyna maze, or a map.
+struct Problem {
+  FiniteMdp mdp;
+  double gamma = 0.95;
+  int max_steps = 100000;  // per episode, a guard against episodes that never end
+  bool stochastic = false;
+  std::vector<std::string> warnings;
+  bool is_dyna_maze = true;  // not a --map
+};
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+
+// Text with Greek letters and symbols, spelled in ASCII with --ascii.
+std::string styled(const rl::cli::Output& out, std::string s) {
+  if (out.style().unicode) return s;
+  for (std::size_t at = s.find("κ√τ"); at != std::string::npos; at = s.find("κ√τ", at)) {
+    s.replace(at, std::string("κ√τ").size(), "kappa sqrt(tau)");
+  }
+  for (std::size_t at = s.find("κ"); at != std::string::npos; at = s.find("κ", at)) {
+    s.replace(at, std::string("κ").size(), "kappa");
+  }
+  return rl::text::to_ascii(s);
+}
+
+// The map alone: labels, walls and terminals, no arrows.
+std::string layout(const FiniteMdp& mdp, const std::string& title, const rl::text::Style& style) {
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  const std::vector<std::uint16_t> none(static_cast<std::size_t>(shape.rows * shape.cols), 0);
+  return rl::text::render_policy_grid(shape, none, title, style);
+}
+
+// A trace line's labels: state names and arrows for the move actions.
+rl::tabular::TraceLabels trace_labels(const rl::cli::Output& out, const FiniteMdp& mdp) {
+  return {.state = [&mdp](State s) { return mdp.state_name(s); },
+          .action =
+              [&mdp, &out](Action a) {
+                const std::string name = mdp.action_name(a);
+                if (name == "up") return std::string(out.glyph("↑", "^"));
+                if (name == "down") return std::string(out.glyph("↓", "v"));
+                if (name == "left") return std::string(out.glyph("←", "<"));
+                if (name == "right") return std::string(out.glyph("→", ">"));
+                return name;
+              },
+          .unicode = out.style().unicode,
+          .precision = 4};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Example 8.1, Figure 8.2: steps per episode for n = 0, 5, 50
+
+std::vector<int> figure_8_2_planning(const Settings& s) {
+  if (s.planning_steps < 0) return {0, 5, 50};
+  if (s.planning_steps == 0) return {0};
+  return {0, s.planning_steps};
+}
+
+// A steps-per-episode curve from episode 2 on, as the book draws Figure 8.2.
+rl::text::Series from_episode_2(const std::string& name, const std::vector<double>& curve) {
+  rl::text::Series line{.name = name, .y = {}, .x = {}};
+  for (std::size_t e = 1; e < curve.size(); ++e) {
+    line.x.push_back(static_cast<double>(e + 1));
+    line.y.push_back(curve[e]);
+  }
+  return line;
+}
+
+void print_steps_per_episode(rl::cli::Output& out, const Problem& p, const Settings& s,
+                             double alpha) {
+  const std::vector<int> ns = figure_8_2_planning(s);
+  std::string n_list;
+  for (const int n : ns) n_list += (n_list.empty() ? "" : ", ") + std::to_string(n);
+  out.heading("Dyna-Q: steps per episode (S&B Example 8.1, Figure 8.2)");
+  if (p.is_dyna_maze) {
+    out.line(fmt::format("  {}: from S to G, +1 on reaching G and 0 otherwise.", p.mdp.name()));
+  } else {
+    out.line(fmt::format("  {}:", p.mdp.name()));
+    out.line("  from the start to a terminal cell, with the map's rewards.");
+  }
+  out.line("  Q starts at 0 and ties are broken at random.");
+  out.line(styled(out, fmt::format("  γ = {}, α = {}, ε = {}; {} episodes, mean of {} runs; "
+                                   "n = {} planning steps.",
+                                   number(p.gamma), number(alpha), number(s.epsilon), s.episodes,
+                                   s.runs, n_list)));
+  out.line();
+  out.formula(styled(out,
+                     "direct RL:  Q(S,A) ← Q(S,A) + α [ R + γ max_a Q(S′,a) − Q(S,A) ]     (6.8)\n"
+                     "    model:      Model(S,A) ← R, S′           (the world is deterministic)\n"
+                     "    planning:   n times: S ← a random observed state, A ← an action taken "
+                     "in S,\n"
+                     "                R, S′ ← Model(S,A),  and the same Q-learning update"));
+
+  const std::vector<rl::lessons::DynaStepsCurve> curves =
+      rl::lessons::dyna_steps_figure(p.mdp, {.planning_steps = ns,
+                                             .alpha = alpha,
+                                             .gamma = p.gamma,
+                                             .epsilon = s.epsilon,
+                                             .runs = s.runs,
+                                             .episodes = s.episodes,
+                                             .max_steps = p.max_steps,
+                                             .seed = out.seed(),
+                                             .threads = s.threads});
+  std::vector<rl::text::Series> series;
+  int truncated = 0;
+  for (const rl::lessons::DynaStepsCurve& c : curves) {
+    series.push_back(
+        from_episode_2(fmt::format("{} planning steps", c.planning_steps), c.mean_steps));
+    truncated += c.truncated;
+  }
+  if (s.episodes >= 2) {
+    out.chart(series, {.title = fmt::format("Steps per episode (episodes 2-{}, mean of {} runs)",
+                                            s.episodes, s.runs),
+                       .x_label = "episode",
+                       .y_label = "steps per episode",
+                       .height = 14});
+  }
+
+  rl::text::Table table;
+  table.title = "Mean steps per episode (Figure 8.2)";
+  table.row_label_header = "episode";
+  for (const int n : ns) table.columns.push_back(fmt::format("n = {}", n));
+  table.default_precision = 1;
+  auto add_row = [&](int episode) {
+    std::vector<rl::text::Cell> row;
+    for (const rl::lessons::DynaStepsCurve& c : curves) {
+      row.emplace_back(c.mean_steps[static_cast<std::size_t>(episode - 1)]);
+    }
+    table.add_row(std::to_string(episode), std::move(row));
+  };
+  for (const int e : {1, 2, 3, 4, 5, 10, 20, 30, 40, 50, 100, 200, 500, 1000}) {
+    if (e > s.episodes) break;
+    add_row(e);
+  }
+  if (s.episodes > 50 && s.episodes != 100 && s.episodes != 200 && s.episodes != 500 &&
+      s.episodes != 1000) {
+    add_row(s.episodes);
+  }
+  out.table(table);
+  if (truncated > 0) {
+    out.line(fmt::format("  {} episodes were cut at the {}-step limit.", truncated, p.max_steps));
+  }
+  out.pause("Figure 8.2");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figure 8.3: the greedy policies after two episodes; the learned values at the end
+
+// The two agents' greedy arrows side by side (none where a state's values are all still equal).
+void print_policy_pair(rl::cli::Output& out, const FiniteMdp& mdp, int n, int episode,
+                       const rl::mdp::ActionValues& plain_q, int plain_steps,
+                       const rl::mdp::ActionValues& planner_q, int planner_steps) {
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  auto block = [&](const rl::mdp::ActionValues& q, const std::string& title) {
+    const std::vector<std::uint16_t> arrows = learned_arrows(mdp, q, 0.0);
+    return out.policy_grid_block(shape, arrows, title, rl::cli::policy_cells(mdp, arrows));
+  };
+  print_blocks(
+      out,
+      {block(plain_q, fmt::format("n = 0 after episode {} ({} steps)", episode, plain_steps)),
+       block(planner_q,
+             fmt::format("n = {} after episode {} ({} steps)", n, episode, planner_steps))},
+      {.gap = 4});
+}
+
+void print_policies(rl::cli::Output& out, const Problem& p, const Settings& s, double alpha) {
+  const int n = s.planning_steps > 0 ? s.planning_steps : 50;
+  const int shown = std::min(2, s.episodes);
+  const bool step = out.options().step;
+  out.heading("Policies of a non-planning and a planning agent (S&B Figure 8.3)");
+  out.line(
+      fmt::format("  One run each, n = 0 and n = {}, the settings above. Arrows show the "
+                  "greedy actions, none where",
+                  n));
+  out.line(
+      fmt::format("  all of a state's action values are still equal. Both then learn on "
+                  "to episode {}{}.",
+                  s.episodes, step ? " (--step: a picture per episode)" : ""));
+  if (out.trace()) {
+    out.line(
+        fmt::format("  --trace: every update of the first {} episodes, real and planned.", shown));
+  }
+  out.line();
+
+  // --trace prints every update of the first episodes as it happens, --step each episode's
+  // policies.
+  const rl::tabular::TraceLabels labels = trace_labels(out, p.mdp);
+  rl::lessons::DynaPoliciesObserver observer;
+  if (out.trace()) {
+    observer.trace_episodes = shown;
+    observer.on_step = [&](int episode, int planning_steps, const rl::tabular::StepInfo& info,
+                           const std::vector<Update>& planned) {
+      if (info.step == 0) out.line(fmt::format("episode {}, n = {}:", episode, planning_steps));
+      out.line(fmt::format("  n={} real  {}", planning_steps,
+                           rl::tabular::format_update(info.update, labels)));
+      for (const Update& u : planned) {
+        out.line("      plan  " + rl::tabular::format_update(u, labels));
+      }
+    };
+  }
+  if (step) {
+    observer.on_episode = [&](int episode, const rl::mdp::ActionValues& plain_q, int plain_steps,
+                              const rl::mdp::ActionValues& planner_q, int planner_steps) {
+      print_policy_pair(out, p.mdp, n, episode, plain_q, plain_steps, planner_q, planner_steps);
+      out.pause(fmt::format("episode {}", episode));
+    };
+  }
+  const rl::lessons::DynaPolicies result = rl::lessons::dyna_policies(p.mdp,
+                                                                      {.planning_steps = n,
+                                                                       .alpha = alpha,
+                                                                       .gamma = p.gamma,
+                                                                       .epsilon = s.epsilon,
+                                                                       .episodes = s.episodes,
+                                                                       .shown_episode = shown,
+                                                                       .max_steps = p.max_steps,
+                                                                       .seed = out.seed()},
+                                                                      observer);
+  if (!step) {  // Figure 8.3
+    print_policy_pair(out, p.mdp, n, shown, result.plain_q, result.plain_steps, result.planner_q,
+                      result.planner_steps);
+  }
+
+  // The learned values and policy of the planning agent, with fewer digits if the grid is wide.
+  const std::string title = styled(
+      out, fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n, s.episodes));
+  const rl::mdp::Values v = state_values(p.mdp, result.planner_final_q);
+  const std::vector<double> values = rl::cli::values_on_grid(p.mdp, v);
+  const std::vector<std::uint16_t> arrows = learned_arrows(p.mdp, result.planner_final_q, 0.0);
+  out.grid_csv(
+      fmt::format("n = {} after {} episodes: max_a Q(s,a) and greedy actions", n, s.episodes),
+      rl::cli::value_policy_cells(p.mdp, v, arrows));
+  const rl::text::GridShape shape = rl::cli::grid_shape(p.mdp);
+  std::string picture;
+  for (int precision = 3; precision >= 0; --precision) {
+    picture = rl::text::render_value_policy_grid(
+        shape, values, arrows, {.title = title, .precision = precision, .heat = true}, out.style());
+    if (block_width(picture) <= 100) break;
+  }
+  if (block_width(picture) <= 100) {
+    out.print(picture);
+  } else {
+    out.line(
+        fmt::format("  ({} columns are too many to draw the values in 100 columns.)", shape.cols));
+  }
+  out.line();
+  out.line(styled(out, fmt::format("  {} Q backups for n = {} ({} real steps), {} for n = 0.",
+                                   result.planner_updates, n, result.planner_real_steps,
+                                   result.plain_updates)));
+  out.line();
+  out.pause("Figure 8.3");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Examples 8.2 and 8.3, Figures 8.4 and 8.5: a world that changes
+
+void print_changing_maze(rl::cli::Output& out, const rl::lessons::ChangingMazeSettings& m) {
+  using rl::mdp::DynaMazeVariant;
+  const FiniteMdp before = rl::mdp::dyna_maze(m.blocking ? DynaMazeVariant::blocking_before
+                                                         : DynaMazeVariant::shortcut_before);
+  const FiniteMdp after = rl::mdp::dyna_maze(m.blocking ? DynaMazeVariant::blocking_after
+                                                        : DynaMazeVariant::shortcut_after);
+  const std::string what = m.blocking ? "blocking maze (S&B Example 8.2, Figure 8.4)"
+                                      : "shortcut maze (S&B Example 8.3, Figure 8.5)";
+  out.heading("Dyna-Q and Dyna-Q+ on the " + what);
+  out.line(
+      fmt::format("  From S to G, +1 at G, {} time steps, episode after episode. After "
+                  "step {} the wall moves:",
+                  m.total_steps, m.switch_step));
+  out.line(m.blocking ? "  the short way round on the right is blocked, a longer one opens on "
+                        "the left."
+                      : "  a shortcut opens on the right, and the long way on the left stays "
+                        "open.");
+  out.line(styled(out, fmt::format("  n = {}, α = {} (the maze is deterministic), ε = {}, γ = {}, "
+                                   "κ = {};",
+                                   m.planning_steps, number(m.alpha), number(m.epsilon),
+                                   number(m.gamma), number(m.kappa))));
+  out.line(
+      fmt::format("  mean of {} runs. (The switch waits for the episode under way to end: "
+                  "the agent may stand",
+                  m.runs));
+  out.line("  where the new wall goes.)");
+  out.line();
+  out.formula(styled(out,
+                     "Dyna-Q+:  Q(S,A) ← Q(S,A) + α [ R + κ√τ + γ max_a Q(S′,a) − Q(S,A) ]"
+                     "\n"
+                     "    τ = time steps since (S,A) was last tried for real. Actions never "
+                     "tried in an observed\n"
+                     "    state are planned too, as leading back to it with reward 0 (the "
+                     "book's footnote)."));
+  print_blocks(
+      out,
+      {layout(before, fmt::format("steps 1-{}", m.switch_step), out.style()),
+       layout(after, fmt::format("steps {}-{}", m.switch_step + 1, m.total_steps), out.style())},
+      {.gap = 4});
+
+  const rl::lessons::ChangingMaze result = rl::lessons::changing_maze_figure(m);
+  // Every 10th step (and the last) is plenty for a chart 90 columns wide.
+  auto thin = [&](const rl::lessons::ChangingMazeAgent& agent) {
+    rl::text::Series line{.name = agent.name, .y = {}, .x = {}};
+    for (int t = 0; t < m.total_steps; ++t) {
+      if ((t + 1) % 10 != 0 && t + 1 != m.total_steps) continue;
+      line.x.push_back(t + 1);
+      line.y.push_back(agent.mean_cumulative[static_cast<std::size_t>(t)]);
+    }
+    return line;
+  };
+  out.chart({thin(result.dyna_q), thin(result.dyna_q_plus)},
+            {.title = fmt::format("Cumulative reward on the {} maze (mean of {} runs)",
+                                  m.blocking ? "blocking" : "shortcut", m.runs),
+             .x_label = "time steps",
+             .y_label = "cumulative reward",
+             .height = 14});
+
+  rl::text::Table table;
+  table.title =
+      fmt::format("Cumulative reward on the {} maze", m.blocking ? "blocking" : "shortcut");
+  table.row_label_header = "agent";
+  table.columns = {fmt::format("at step {}", m.switch_step),
+                   fmt::format("at step {}", m.total_steps),
+                   fmt::format("last {} steps", std::min(1000, m.total_steps))};
+  table.default_precision = 1;
+  const std::size_t last = static_cast<std::size_t>(m.total_steps - 1);
+  const std::size_t window_start = static_cast<std::size_t>(m.total_steps - 1000);
+  for (const rl::lessons::ChangingMazeAgent* agent : {&result.dyna_q, &result.dyna_q_plus}) {
+    const std::vector<double>& y = agent->mean_cumulative;
+    const double at_switch =
+        m.switch_step > 0 ? y[static_cast<std::size_t>(m.switch_step - 1)] : 0.0;
+    const double before_window = m.total_steps > 1000 ? y[window_start - 1] : 0.0;
+    table.add_row(agent->name, {at_switch, y[last], y[last] - before_window});
+  }
+  out.table(table);
+  out.pause(m.blocking ? "Figure 8.4" : "Figure 8.5");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Example 8.4: prioritized sweeping against Dyna-Q
+
+// Prioritized sweeping's threshold, as the heading writes it.
+constexpr double kTheta = 1e-4;
+constexpr const char* kThetaText = "1e-4";
+
+void print_prioritized_sweeping(rl::cli::Output& out, const rl::lessons::SweepingSettings& s) {
   out.heading("Prioritized sweeping against Dyna-Q (S&B Example 8.4)");
   out.line(
       "  The Dyna maze at finer grids (each cell split in two, then in four). Count the Q "
@@ -565,9 +717,11 @@ void print_prioritized_sweeping(rl::cli::Output& out, const Settings& s, double 
       "the runs.");
   out.line(styled(out, fmt::format("  Both make at most n = {} updates per real step; α = {} (the "
                                    "maze is deterministic),",
-                                   n, number(alpha))));
-  out.line(styled(out, fmt::format("  ε = {}, θ = 1e-4; {} runs, each at most {} episodes.",
-                                   number(s.epsilon), runs, kMaxEpisodes)));
+                                   s.planning_steps, number(s.alpha))));
+  out.line(styled(
+      out, fmt::format("  ε = {}, θ = {}; {} runs, each at most {} episodes.", number(s.epsilon),
+                       s.theta == kTheta ? std::string(kThetaText) : number(s.theta), s.runs,
+                       s.max_episodes)));
   out.line();
   out.formula(styled(out,
                      "real step:  Model(S,A) ← R, S′;  P ← | R + γ max_a Q(S′,a) − Q(S,A) |\n"
@@ -578,6 +732,7 @@ void print_prioritized_sweeping(rl::cli::Output& out, const Settings& s, double 
                      "                (s,a) the model says leads to S, if | r + γ max_a Q(S,a) − "
                      "Q(s,a) | > θ"));
 
+  const std::vector<rl::lessons::SweepingMaze> mazes = rl::lessons::sweeping_figure(s);
   rl::text::Table table;
   table.title = "Q backups until the greedy path is optimal (Example 8.4, median of the runs)";
   table.row_label_header = "maze";
@@ -586,59 +741,23 @@ void print_prioritized_sweeping(rl::cli::Output& out, const Settings& s, double 
   std::vector<std::string> bar_labels;
   std::vector<double> bars;
   int missed = 0;
-  for (std::size_t k = 0; k < scales.size(); ++k) {
-    const FiniteMdp maze = scaled_dyna_maze(scales[k].first, scales[k].second);
-    const double gamma = std::isnan(s.gamma) ? maze.gamma() : s.gamma;
-    const State start = start_states(maze).front();
-    const int optimal = rl::mdp::steps_to_terminal(maze)[static_cast<std::size_t>(start)];
-    // Per run: the backups of Dyna-Q and of prioritized sweeping (NaN: not within the limit).
-    const std::vector<std::vector<double>> counts =
-        fill_each_run(runs, 2, s.threads, [&](int r, std::vector<double>& result) {
-          MdpEnvironment env(maze);
-          auto until_optimal = [&](auto& agent, Rng& rng) {
-            for (int e = 0; e < kMaxEpisodes; ++e) {
-              if (greedy_path_length(maze, agent.q(), start) == optimal) {
-                return static_cast<double>(agent.updates());
-              }
-              rl::tabular::run_episode(env, agent, rng, {.max_steps = 1'000'000});
-            }
-            return kNaN;
-          };
-          Rng rng = run_rng(out, kSweeping + 10 * k, r);
-          DynaQ dyna(env,
-                     {.alpha = alpha, .gamma = gamma, .epsilon = s.epsilon, .planning_steps = n});
-          result[0] = until_optimal(dyna, rng);
-          Rng rng_ps = run_rng(out, kSweeping + 10 * k + 1, r);
-          PrioritizedSweeping sweeping(env, {.alpha = alpha,
-                                             .gamma = gamma,
-                                             .epsilon = s.epsilon,
-                                             .planning_steps = n,
-                                             .theta = 1e-4});
-          result[1] = until_optimal(sweeping, rng_ps);
-        });
-    std::vector<double> dyna_counts;
-    std::vector<double> sweep_counts;
-    for (const std::vector<double>& c : counts) {
-      dyna_counts.push_back(c[0]);
-      sweep_counts.push_back(c[1]);
-      missed += (std::isnan(c[0]) ? 1 : 0) + (std::isnan(c[1]) ? 1 : 0);
-    }
-    const double dyna = median_of_runs(dyna_counts);
-    const double sweep = median_of_runs(sweep_counts);
-    const std::string name = fmt::format("{}x{}", maze.grid()->rows, maze.grid()->cols);
-    table.add_row(name, {static_cast<double>(maze.num_states()), static_cast<double>(optimal), dyna,
-                         sweep, dyna / sweep});
-    bar_labels.push_back(name + " Dyna-Q");
-    bars.push_back(dyna);
-    bar_labels.push_back(name + " prioritized");
-    bars.push_back(sweep);
+  for (const rl::lessons::SweepingMaze& m : mazes) {
+    for (const double c : m.dyna_q_backups) missed += std::isnan(c) ? 1 : 0;
+    for (const double c : m.sweeping_backups) missed += std::isnan(c) ? 1 : 0;
+    table.add_row(m.name,
+                  {static_cast<double>(m.states), static_cast<double>(m.shortest_path),
+                   m.dyna_q_median, m.sweeping_median, m.dyna_q_median / m.sweeping_median});
+    bar_labels.push_back(m.name + " Dyna-Q");
+    bars.push_back(m.dyna_q_median);
+    bar_labels.push_back(m.name + " prioritized");
+    bars.push_back(m.sweeping_median);
   }
   out.table(table);
   if (missed > 0) {
     out.line(
         fmt::format("  {} runs did not find the optimal path within {} episodes (counted "
                     "as more than any other).",
-                    missed, kMaxEpisodes));
+                    missed, s.max_episodes));
   }
   out.print(rl::text::render_bar_chart(
       bar_labels, bars, {.title = "Q backups until optimal (median)", .width = 60, .precision = 0},
@@ -730,28 +849,41 @@ int run_lesson_dyna(int argc, char** argv) {
         "other sections (changing mazes, prioritized sweeping) run without --map.");
     return 0;
   }
-  const int n_blocking = s.planning_steps >= 0 ? s.planning_steps : 10;
-  const int n_shortcut = s.planning_steps >= 0 ? s.planning_steps : 50;
-  print_changing_maze(out,
-                      {.blocking = true,
-                       .total_steps = 3000,
-                       .switch_step = 1000,
-                       .planning_steps = n_blocking,
-                       .kappa = std::isnan(s.kappa) ? 1e-4 : s.kappa},
-                      s, other_alpha);
-  print_changing_maze(out,
-                      {.blocking = false,
-                       .total_steps = 6000,
-                       .switch_step = 3000,
-                       .planning_steps = n_shortcut,
-                       .kappa = std::isnan(s.kappa) ? 1e-3 : s.kappa},
-                      s, other_alpha);
+  // Every maze of the other sections has the Dyna maze's γ (0.95).
+  const double maze_gamma = std::isnan(s.gamma) ? rl::mdp::dyna_maze().gamma() : s.gamma;
+  auto changing = [&](bool blocking, int total, int switch_step, int n, double kappa) {
+    return rl::lessons::ChangingMazeSettings{
+        .blocking = blocking,
+        .total_steps = total,
+        .switch_step = switch_step,
+        .planning_steps = s.planning_steps >= 0 ? s.planning_steps : n,
+        .kappa = std::isnan(s.kappa) ? kappa : s.kappa,
+        .alpha = other_alpha,
+        .gamma = maze_gamma,
+        .epsilon = s.epsilon,
+        .runs = s.runs,
+        .seed = out.seed(),
+        .threads = s.threads};
+  };
+  print_changing_maze(out, changing(true, 3000, 1000, 10, 1e-4));
+  print_changing_maze(out, changing(false, 6000, 3000, 50, 1e-3));
   if (s.planning_steps == 0) {
     out.line(
         "  (Example 8.4 is skipped: prioritized sweeping changes Q only in planning, so it "
         "needs n >= 1.)");
   } else {
-    print_prioritized_sweeping(out, s, other_alpha);
+    rl::lessons::SweepingSettings sweeping{
+        .planning_steps = s.planning_steps > 0 ? s.planning_steps : 5,
+        .alpha = other_alpha,
+        .gamma = maze_gamma,
+        .epsilon = s.epsilon,
+        .theta = kTheta,
+        .runs = s.runs,
+        .max_episodes = 5000,
+        .seed = out.seed(),
+        .threads = s.threads};
+    if (out.quick()) sweeping.scales.resize(2);
+    print_prioritized_sweeping(out, sweeping);
   }
   out.notice(
       "episode 1 takes hundreds of steps for every n: until G is first reached every reward is "
@@ -772,13 +904,10 @@ int run_lesson_dyna(int argc, char** argv) {
 // The tour's picture: Fig 8.2's steps per episode on the Dyna maze for n = 0, 5 and 50 planning
 // steps (20 runs instead of 30).
 void preview_dyna(rl::cli::Output& out) {
-  const FiniteMdp maze = rl::mdp::dyna_maze();
   std::vector<rl::text::Series> series;
-  for (const int n : {0, 5, 50}) {
-    const StepsCurve c = steps_per_episode(
-        out, maze, {.alpha = 0.1, .gamma = 0.95, .epsilon = 0.1, .planning_steps = n}, 20, 50,
-        100000, 2);
-    series.push_back(from_episode_2(fmt::format("n = {}", n), c.mean));
+  for (const rl::lessons::DynaStepsCurve& c :
+       rl::lessons::dyna_steps_figure(rl::mdp::dyna_maze(), {.runs = 20, .seed = out.seed()})) {
+    series.push_back(from_episode_2(fmt::format("n = {}", c.planning_steps), c.mean_steps));
   }
   out.line(rl::text::render_line_chart(
       series,
