@@ -5,9 +5,12 @@
 // values), Fig 2.4 (UCB), Fig 2.5 (the gradient bandit), Fig 2.6 (the parameter study), and the
 // growth of the cumulative regret on Bernoulli arms (uniform exploration, explore-first,
 // ε-greedy, UCB1). `--agents LIST` instead runs one experiment with the agents you name.
+#include "lessons/lesson_bandits.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,23 +18,198 @@
 #include <CLI/CLI.hpp>
 
 #include "bandits/agent_spec.hpp"
-#include "bandits/agents.hpp"
-#include "bandits/experiment.hpp"
-#include "bandits/parameter_study.hpp"
 #include "bandits/regret.hpp"
-#include "bandits/testbed.hpp"
 #include "core/errors.hpp"
 #include "core/rng.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/registry.hpp"
+#include "lessons/cli/runs.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/progress.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
 
+namespace rl::lessons {
+
+using namespace rl::bandits;
+
+namespace {
+
+ExperimentOptions options_of(const BanditExperiment& e) {
+  return {.runs = e.runs,
+          .steps = e.steps,
+          .seed = e.seed,
+          .threads = e.threads,
+          .record_steps = {},
+          .progress = e.progress};
+}
+
+BanditFigure run_figure(const BanditExperiment& e, const TestbedOptions& testbed,
+                        const std::vector<Agent>& agents, std::vector<std::string> labels) {
+  return {.labels = std::move(labels),
+          .testbed = testbed,
+          .result = run_experiment(testbed, agents, options_of(e))};
+}
+
+}  // namespace
+
+BanditFigure agents_figure(const BanditExperiment& experiment, const std::vector<Agent>& agents) {
+  std::vector<std::string> labels;
+  for (const Agent& a : agents) labels.push_back(name(a));
+  return run_figure(experiment, experiment.testbed, agents, std::move(labels));
+}
+
+BanditFigure epsilon_greedy_figure(const EpsilonGreedySettings& s) {
+  const int k = s.experiment.testbed.arms;
+  std::vector<Agent> agents;
+  std::vector<std::string> labels;
+  for (double eps : s.epsilons) {
+    agents.push_back(EpsilonGreedy(k, {.epsilon = eps}));
+    labels.push_back(eps == 0.0 ? "ε = 0 (greedy)" : fmt::format("ε = {:g}", eps));
+  }
+  if (s.tracking_alpha > 0.0) {  // Exercise 2.5: a constant step size tracks moving means
+    agents.push_back(EpsilonGreedy(k, {.epsilon = 0.1, .alpha = s.tracking_alpha}));
+    labels.push_back(fmt::format("ε = 0.1, α = {:g}", s.tracking_alpha));
+  }
+  return run_figure(s.experiment, s.experiment.testbed, agents, std::move(labels));
+}
+
+std::vector<TraceStep> epsilon_greedy_trace(const TestbedOptions& testbed, double epsilon,
+                                            std::uint64_t seed, int steps) {
+  Rng testbed_rng = make_rng(seed, 1000);
+  Testbed bed = make_testbed(testbed, testbed_rng);
+  EpsilonGreedy agent(testbed.arms, {.epsilon = epsilon});
+  Rng agent_rng = make_rng(seed, 1001);
+  Rng reward_rng = make_rng(seed, 1002);
+  std::vector<TraceStep> trace;
+  for (int t = 1; t <= steps; ++t) {
+    const int arm = agent.select(agent_rng);
+    const ArmUpdate u = agent.update(arm, bed.pull(arm, reward_rng));
+    trace.push_back({.t = t,
+                     .update = u,
+                     .pulls = agent.counts()[static_cast<std::size_t>(arm)],
+                     .optimal = bed.is_optimal(arm)});
+  }
+  return trace;
+}
+
+OptimisticFigure optimistic_figure(const OptimisticSettings& s) {
+  const int k = s.experiment.testbed.arms;
+  const std::vector<Agent> agents = {
+      EpsilonGreedy(k, {.epsilon = 0.0, .alpha = s.alpha, .initial_value = s.initial_value}),
+      EpsilonGreedy(k, {.epsilon = s.epsilon, .alpha = s.alpha, .initial_value = 0.0})};
+  OptimisticFigure f{.figure =
+                         run_figure(s.experiment, s.experiment.testbed, agents,
+                                    {fmt::format("optimistic: Q1 = {:g}, ε = 0", s.initial_value),
+                                     fmt::format("realistic: Q1 = 0, ε = {:g}", s.epsilon)})};
+  // The spike just after every arm has had its turn (step k + 1 in the book).
+  const std::vector<double>& optimal = f.figure.result.agents[0].optimal.mean;
+  const auto early = optimal.begin() + std::min<std::ptrdiff_t>(3 * k, std::ssize(optimal));
+  const auto peak = std::max_element(optimal.begin(), early);
+  f.peak_step = static_cast<int>(peak - optimal.begin()) + 1;
+  f.peak_optimal = *peak;
+  return f;
+}
+
+BanditFigure ucb_figure(const UcbSettings& s) {
+  const int k = s.experiment.testbed.arms;
+  return run_figure(
+      s.experiment, s.experiment.testbed,
+      {Ucb(k, {.c = s.c}), EpsilonGreedy(k, {.epsilon = s.epsilon})},
+      {fmt::format("UCB c = {:g}", s.c), fmt::format("ε-greedy ε = {:g}", s.epsilon)});
+}
+
+BanditFigure gradient_figure(const GradientSettings& s) {
+  const int k = s.experiment.testbed.arms;
+  TestbedOptions shifted = s.experiment.testbed;
+  shifted.mean_offset = s.mean_offset;
+  std::vector<Agent> agents;
+  std::vector<std::string> labels;
+  for (bool baseline : {true, false}) {
+    for (double alpha : s.alphas) {
+      agents.push_back(GradientBandit(k, {.alpha = alpha, .baseline = baseline}));
+      labels.push_back(fmt::format("α = {:g}, {}", alpha, baseline ? "baseline" : "no baseline"));
+    }
+  }
+  return run_figure(s.experiment, shifted, agents, std::move(labels));
+}
+
+ParameterStudyFigure parameter_study_figure(const BanditExperiment& experiment) {
+  const std::vector<AgentFamily> families = figure_2_6_families(experiment.testbed.arms);
+  ParameterStudyFigure f;
+  for (const AgentFamily& family : families) f.agents += static_cast<int>(family.values.size());
+  f.curves = parameter_study(experiment.testbed, families, options_of(experiment));
+  for (const StudyCurve& curve : f.curves) {
+    const auto best =
+        std::max_element(curve.average_reward.begin(), curve.average_reward.end(),
+                         [](const Estimate& a, const Estimate& b) { return a.mean < b.mean; });
+    f.best.push_back(static_cast<std::size_t>(best - curve.average_reward.begin()));
+  }
+  return f;
+}
+
+TestbedOptions regret_arms(int arms) {
+  TestbedOptions coins{.arms = arms, .kind = ArmKind::Bernoulli};
+  for (int a = 0; a < arms; ++a)
+    coins.fixed_means.push_back(arms == 1 ? 0.9 : 0.9 * (1.0 - a / (arms - 1.0)));
+  return coins;
+}
+
+RegretFigure regret_figure(const RegretSettings& s) {
+  const int k = s.arms;
+  const int horizon = s.horizon;
+  RegretFigure f;
+  f.coins = regret_arms(k);
+  // Explore-first tuned to T (course notes): N ≈ (T/K)^(2/3) (ln T)^(1/3).
+  const int tuned = std::max(
+      1, static_cast<int>(std::lround(std::pow(static_cast<double>(horizon) / k, 2.0 / 3.0) *
+                                      std::cbrt(std::log(static_cast<double>(horizon))))));
+  f.tuned_pulls = tuned;
+  std::vector<int>& ns = f.explore_first_pulls;
+  ns = {10, tuned / 10, tuned};
+  std::sort(ns.begin(), ns.end());
+  ns.erase(std::unique(ns.begin(), ns.end()), ns.end());
+  std::erase_if(ns, [&](int n) { return n < 1 || static_cast<long long>(n) * k > horizon; });
+  if (ns.empty()) ns.push_back(1);  // so many arms that even N = 1 does not fit in T
+
+  std::vector<Agent> agents = {EpsilonGreedy(k, {.epsilon = 1.0})};
+  f.labels = {"uniform"};
+  f.theory = {"T"};
+  for (int n : ns) {
+    agents.push_back(ExploreFirst(k, {.pulls_per_arm = n}));
+    f.labels.push_back(fmt::format("explore-first N={}{}", n, n == tuned ? " (tuned)" : ""));
+    f.theory.push_back(n == tuned ? "O(T^(2/3) (K ln T)^(1/3))" : "T if it commits wrongly");
+  }
+  agents.push_back(EpsilonGreedy(k, {.epsilon = 0.1}));
+  f.labels.push_back("ε = 0.1");
+  f.theory.push_back("T");
+  agents.push_back(EpsilonGreedy(k, {.epsilon = 1.0, .schedule = EpsilonDecay::CourseNotes}));
+  f.labels.push_back("ε_t = (K ln t / t)^(1/3)");
+  f.theory.push_back("O(T^(2/3) (K ln T)^(1/3))");
+  agents.push_back(Ucb::ucb1(k));
+  f.labels.push_back("UCB1");
+  f.theory.push_back("ln T");
+
+  f.result = run_experiment(f.coins, agents,
+                            {.runs = s.runs,
+                             .steps = horizon,
+                             .seed = s.seed,
+                             .threads = s.threads,
+                             .record_steps = log_spaced_steps(horizon, 60),
+                             .progress = s.progress});
+  f.fit_from = std::max(2, horizon / 10);
+  for (const AgentResult& a : f.result.agents)
+    f.exponents.push_back(
+        growth_exponent(f.result.steps, a.pseudo_regret.mean, f.fit_from, horizon));
+  return f;
+}
+
+}  // namespace rl::lessons
+
 namespace {
 
 using namespace rl::bandits;
+using rl::lessons::BanditFigure;
 using Clock = std::chrono::steady_clock;
 
 struct Settings {
@@ -48,12 +226,11 @@ struct Settings {
   int regret_runs = 50;
 };
 
-// What every section needs: where to print, the settings, the testbed of Figs 2.2–2.4 and 2.6.
+// What every section needs: where to print, the settings, the experiment of Figs 2.2–2.6.
 struct Context {
   rl::cli::Output& out;
   Settings settings;
-  TestbedOptions testbed;
-  ExperimentOptions experiment;
+  rl::lessons::BanditExperiment experiment;
 
   // Unicode as is; with --ascii every symbol spelled out (R̄ has a combining bar: "Rbar").
   std::string t(std::string text) const {
@@ -87,9 +264,8 @@ std::string with_commas(long long n) {
 
 // Mean of a per-step curve over steps from..to (1-based; the curve has every step).
 double window(const Curve& curve, int from, int to) {
-  double sum = 0.0;
-  for (int s = from; s <= to; ++s) sum += curve.mean[static_cast<std::size_t>(s - 1)];
-  return sum / (to - from + 1);
+  return rl::cli::mean_of_range(curve.mean, static_cast<std::size_t>(from - 1),
+                                static_cast<std::size_t>(to));
 }
 
 // The last tenth of the run, e.g. steps 901–1000.
@@ -97,42 +273,39 @@ int window_start(int steps) {
   return steps - std::max(1, steps / 10) + 1;
 }
 
-std::vector<rl::text::Series> series_of(const ExperimentResult& result,
-                                        const std::vector<std::string>& labels,
-                                        Curve AgentResult::*curve, double scale = 1.0) {
+std::vector<rl::text::Series> series_of(const BanditFigure& f, Curve AgentResult::*curve,
+                                        double scale = 1.0) {
   std::vector<rl::text::Series> series;
-  for (std::size_t i = 0; i < result.agents.size(); ++i) {
-    std::vector<double> y = (result.agents[i].*curve).mean;
+  for (std::size_t i = 0; i < f.result.agents.size(); ++i) {
+    std::vector<double> y = (f.result.agents[i].*curve).mean;
     for (double& v : y) v *= scale;
-    std::vector<double> x(result.steps.begin(), result.steps.end());
-    series.push_back({.name = labels[i], .y = std::move(y), .x = std::move(x)});
+    std::vector<double> x(f.result.steps.begin(), f.result.steps.end());
+    series.push_back({.name = f.labels[i], .y = std::move(y), .x = std::move(x)});
   }
   return series;
 }
 
-void reward_chart(const Context& c, const ExperimentResult& r,
-                  const std::vector<std::string>& labels, const std::string& title) {
-  c.out.chart(series_of(r, labels, &AgentResult::reward),
+void reward_chart(const Context& c, const BanditFigure& f, const std::string& title) {
+  c.out.chart(series_of(f, &AgentResult::reward),
               {.title = title, .x_label = "steps", .y_label = "", .width = 96, .height = 12});
 }
 
-void optimal_chart(const Context& c, const ExperimentResult& r,
-                   const std::vector<std::string>& labels, const std::string& title) {
-  c.out.chart(series_of(r, labels, &AgentResult::optimal, 100.0), {.title = title,
-                                                                   .x_label = "steps",
-                                                                   .y_label = "",
-                                                                   .width = 96,
-                                                                   .height = 12,
-                                                                   .y_min = 0.0,
-                                                                   .y_max = 100.0});
+void optimal_chart(const Context& c, const BanditFigure& f, const std::string& title) {
+  c.out.chart(series_of(f, &AgentResult::optimal, 100.0), {.title = title,
+                                                           .x_label = "steps",
+                                                           .y_label = "",
+                                                           .width = 96,
+                                                           .height = 12,
+                                                           .y_min = 0.0,
+                                                           .y_max = 100.0});
 }
 
 // One row per agent: reward and % optimal averaged over the last tenth of the steps, the regret
 // at T and the average reward of the whole run. The ± columns are standard errors (of the last
 // step; the window's are smaller).
-void summary_table(const Context& c, const ExperimentResult& r,
-                   const std::vector<std::string>& labels, const std::string& title,
+void summary_table(const Context& c, const BanditFigure& f, const std::string& title,
                    const std::string& label_header) {
+  const ExperimentResult& r = f.result;
   const int steps = r.steps.back();
   const int from = window_start(steps);
   rl::text::Table table;
@@ -143,17 +316,12 @@ void summary_table(const Context& c, const ExperimentResult& r,
   table.precision = {3, 3, 1, 1, 1, 1, 3};
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
     const AgentResult& a = r.agents[i];
-    table.add_row(labels[i],
+    table.add_row(f.labels[i],
                   {window(a.reward, from, steps), a.reward.std_error.back(),
                    100.0 * window(a.optimal, from, steps), 100.0 * a.optimal.std_error.back(),
                    a.regret.mean.back(), a.regret.std_error.back(), a.average_reward.mean});
   }
   c.out.table(table);
-}
-
-ExperimentResult run(const Context& c, const TestbedOptions& testbed,
-                     const std::vector<Agent>& agents) {
-  return run_experiment(testbed, agents, c.experiment);
 }
 
 // "2000 runs × 1000 steps · <testbed> · <extra>", broken into lines of at most 100 columns.
@@ -178,24 +346,30 @@ std::string setup_line(const Context& c, const TestbedOptions& testbed, const st
   return text;
 }
 
+// A progress bar for the runs of `experiment` while it is being computed.
+struct RunsBar {
+  RunsBar(const Context& c, const std::string& label, int runs)
+      : bar(label, runs, !c.out.quick(), c.out.style().unicode) {}
+  std::function<void(int)> progress() {
+    return [this](int done) {
+      bar.advance(done - shown);
+      shown = done;
+    };
+  }
+  rl::text::ProgressBar bar;
+  int shown = 0;
+};
+
 // --trace: the first updates of one ε-greedy agent, number by number.
-void trace_updates(const Context& c) {
-  rl::Rng testbed_rng = rl::make_rng(c.out.seed(), 1000);
-  Testbed bed = make_testbed(c.testbed, testbed_rng);
-  EpsilonGreedy agent(c.settings.arms, {.epsilon = 0.1});
-  rl::Rng agent_rng = rl::make_rng(c.out.seed(), 1001);
-  rl::Rng reward_rng = rl::make_rng(c.out.seed(), 1002);
+void print_trace(const Context& c, const std::vector<rl::lessons::TraceStep>& trace) {
   c.line("  Trace: the first 12 updates of ε = 0.1 on one testbed");
-  for (int t = 1; t <= 12; ++t) {
-    const int arm = agent.select(agent_rng);
-    const double reward = bed.pull(arm, reward_rng);
-    const ArmUpdate u = agent.update(arm, reward);
+  for (const rl::lessons::TraceStep& s : trace) {
+    const ArmUpdate& u = s.update;
     c.line(
         fmt::format("    t={:<3} A={:<2} R={:>6.3f}   Q({}) {:>6.3f} → {:>6.3f}   "
                     "= Q + (1/{}) (R − Q){}",
-                    t, arm, reward, arm, u.old_estimate, u.new_estimate,
-                    agent.counts()[static_cast<std::size_t>(arm)],
-                    bed.is_optimal(arm) ? "   (optimal arm)" : ""));
+                    s.t, u.arm, u.reward, u.arm, u.old_estimate, u.new_estimate, s.pulls,
+                    s.optimal ? "   (optimal arm)" : ""));
   }
   c.line();
 }
@@ -203,29 +377,19 @@ void trace_updates(const Context& c) {
 // -----------------------------------------------------------------------------------------------
 // Fig 2.2
 
-void figure_2_2(const Context& c) {
+void print_figure_2_2(const Context& c, const BanditFigure& f, double elapsed) {
   const int k = c.settings.arms;
-  std::vector<Agent> agents = {EpsilonGreedy(k, {.epsilon = 0.0}),
-                               EpsilonGreedy(k, {.epsilon = 0.01}),
-                               EpsilonGreedy(k, {.epsilon = 0.1})};
-  std::vector<std::string> labels = {"ε = 0 (greedy)", "ε = 0.01", "ε = 0.1"};
-  if (c.settings.nonstationary) {  // Exercise 2.5: a constant step size tracks moving means
-    agents.push_back(EpsilonGreedy(k, {.epsilon = 0.1, .alpha = 0.1}));
-    labels.push_back("ε = 0.1, α = 0.1");
-  }
   c.heading(fmt::format("The {}-armed testbed — Sutton & Barto, Figure 2.2", k),
-            setup_line(c, c.testbed, "sample-average estimates"));
+            setup_line(c, f.testbed, "sample-average estimates"));
   c.formula("A_t = argmax_a Q_t(a) with probability 1 − ε, else a random arm      (§2.2)");
   c.formula("Q_{n+1} = Q_n + (R_n − Q_n) / n                                      (eq. 2.3)");
-  if (c.out.trace()) trace_updates(c);
+  if (c.out.trace())
+    print_trace(c, rl::lessons::epsilon_greedy_trace(f.testbed, 0.1, c.out.seed()));
 
-  const Clock::time_point start = Clock::now();
-  const ExperimentResult r = run(c, c.testbed, agents);
-  const double elapsed = seconds_since(start);
-
-  reward_chart(c, r, labels, "Figure 2.2: average reward");
-  optimal_chart(c, r, labels, "Figure 2.2: % optimal action");
-  summary_table(c, r, labels, "Figure 2.2", "ε");
+  reward_chart(c, f, "Figure 2.2: average reward");
+  optimal_chart(c, f, "Figure 2.2: % optimal action");
+  summary_table(c, f, "Figure 2.2", "ε");
+  const ExperimentResult& r = f.result;
   const int steps = r.steps.back();
   const double greedy_optimal = 100.0 * window(r.agents[0].optimal, window_start(steps), steps);
   c.notice(fmt::format(
@@ -246,54 +410,30 @@ void figure_2_2(const Context& c) {
 // -----------------------------------------------------------------------------------------------
 // Fig 2.3
 
-void figure_2_3(const Context& c) {
-  const int k = c.settings.arms;
-  const double eps = c.settings.epsilon;
-  const std::vector<Agent> agents = {
-      EpsilonGreedy(k, {.epsilon = 0.0, .alpha = 0.1, .initial_value = 5.0}),
-      EpsilonGreedy(k, {.epsilon = eps, .alpha = 0.1, .initial_value = 0.0})};
-  const std::vector<std::string> labels = {"optimistic: Q1 = 5, ε = 0",
-                                           fmt::format("realistic: Q1 = 0, ε = {:g}", eps)};
+void print_figure_2_3(const Context& c, const rl::lessons::OptimisticFigure& f) {
   c.heading("Optimistic initial values — Sutton & Barto, Figure 2.3",
-            setup_line(c, c.testbed, "constant step size α = 0.1"));
+            setup_line(c, f.figure.testbed, "constant step size α = 0.1"));
   c.formula("Q_1(a) = 5 for every arm;   Q_{n+1} = Q_n + α (R_n − Q_n)               (eq. 2.5)");
-  const ExperimentResult r = run(c, c.testbed, agents);
-  optimal_chart(c, r, labels, "Figure 2.3: % optimal action");
-
-  // Where the optimistic curve peaks early on (the book's spike just after step k).
-  const Curve& optimistic = r.agents[0].optimal;
-  const int early = std::min<int>(3 * k, static_cast<int>(optimistic.mean.size()));
-  int peak = 0;
-  for (int s = 1; s < early; ++s) {
-    if (optimistic.mean[static_cast<std::size_t>(s)] >
-        optimistic.mean[static_cast<std::size_t>(peak)]) {
-      peak = s;
-    }
-  }
-  summary_table(c, r, labels, "Figure 2.3", "agent");
+  optimal_chart(c, f.figure, "Figure 2.3: % optimal action");
+  summary_table(c, f.figure, "Figure 2.3", "agent");
   c.notice(fmt::format(
       "optimism makes even a greedy agent explore. Every reward disappoints an estimate of 5, so "
       "the agent moves on to an arm it has not tried; after all {} arms have had a turn, the best "
       "one tends to disappoint least, hence the spike at step {} ({:.0f}% optimal). It beats "
       "ε-greedy later because it stops exploring, which is also why the trick only helps at the "
       "start and is no use on a non-stationary problem.",
-      k, peak + 1, 100.0 * optimistic.mean[static_cast<std::size_t>(peak)]));
+      c.settings.arms, f.peak_step, 100.0 * f.peak_optimal));
 }
 
 // -----------------------------------------------------------------------------------------------
 // Fig 2.4
 
-void figure_2_4(const Context& c) {
-  const int k = c.settings.arms;
-  const double eps = c.settings.epsilon;
-  const std::vector<Agent> agents = {Ucb(k, {.c = 2.0}), EpsilonGreedy(k, {.epsilon = eps})};
-  const std::vector<std::string> labels = {"UCB c = 2", fmt::format("ε-greedy ε = {:g}", eps)};
+void print_figure_2_4(const Context& c, const BanditFigure& f) {
   c.heading("Upper-confidence-bound action selection — Sutton & Barto, Figure 2.4",
-            setup_line(c, c.testbed, "sample averages"));
+            setup_line(c, f.testbed, "sample averages"));
   c.formula("A_t = argmax_a [ Q_t(a) + c √( ln t / N_t(a) ) ]                       (eq. 2.10)");
-  const ExperimentResult r = run(c, c.testbed, agents);
-  reward_chart(c, r, labels, "Figure 2.4: average reward");
-  summary_table(c, r, labels, "Figure 2.4", "agent");
+  reward_chart(c, f, "Figure 2.4: average reward");
+  summary_table(c, f, "Figure 2.4", "agent");
   c.notice(
       "UCB explores where it is uncertain instead of at random: the bonus √(ln t / N) is large "
       "for arms tried rarely and shrinks as they are tried, so bad arms are dropped for good. "
@@ -305,23 +445,13 @@ void figure_2_4(const Context& c) {
 // -----------------------------------------------------------------------------------------------
 // Fig 2.5
 
-void figure_2_5(const Context& c) {
-  const int k = c.settings.arms;
-  TestbedOptions shifted = c.testbed;
-  shifted.mean_offset = 4.0;
-  const std::vector<Agent> agents = {GradientBandit(k, {.alpha = 0.1, .baseline = true}),
-                                     GradientBandit(k, {.alpha = 0.4, .baseline = true}),
-                                     GradientBandit(k, {.alpha = 0.1, .baseline = false}),
-                                     GradientBandit(k, {.alpha = 0.4, .baseline = false})};
-  const std::vector<std::string> labels = {"α = 0.1, baseline", "α = 0.4, baseline",
-                                           "α = 0.1, no baseline", "α = 0.4, no baseline"};
+void print_figure_2_5(const Context& c, const BanditFigure& f) {
   c.heading("The gradient bandit algorithm — Sutton & Barto, Figure 2.5",
-            setup_line(c, shifted, "soft-max of preferences H(a)"));
+            setup_line(c, f.testbed, "soft-max of preferences H(a)"));
   c.formula("π_t(a) = e^{H_t(a)} / Σ_b e^{H_t(b)}                                   (eq. 2.11)");
   c.formula("H_{t+1}(a) = H_t(a) + α (R_t − R̄_t) (1[a = A_t] − π_t(a))            (eq. 2.12)");
-  const ExperimentResult r = run(c, shifted, agents);
-  optimal_chart(c, r, labels, "Figure 2.5: % optimal action");
-  summary_table(c, r, labels, "Figure 2.5", "agent");
+  optimal_chart(c, f, "Figure 2.5: % optimal action");
+  summary_table(c, f, "Figure 2.5", "agent");
   c.notice(
       "with q*(a) near +4 every reward is positive. Without a baseline each reward pushes up the "
       "arm just pulled, whatever it is, and learning is slow and noisy. The baseline R̄_t (the "
@@ -337,37 +467,34 @@ std::string power_of_two_label(int e) {
   return e >= 0 ? std::to_string(1 << e) : fmt::format("1/{}", 1 << -e);
 }
 
-void figure_2_6(const Context& c) {
-  const int k = c.settings.arms;
-  const std::vector<AgentFamily> families = figure_2_6_families(k);
+int log2_of(double value) {
+  return static_cast<int>(std::lround(std::log2(value)));
+}
+
+void print_figure_2_6_heading(const Context& c) {
+  int agents = 0;
+  for (const AgentFamily& f : figure_2_6_families(c.settings.arms))
+    agents += static_cast<int>(f.values.size());
+  c.heading("A parameter study — Sutton & Barto, Figure 2.6",
+            setup_line(c, c.experiment.testbed, fmt::format("{} agents", agents)));
+  c.formula(
+      fmt::format("y = average reward over the first {} steps = (1/T) Σ_t R_t, mean over runs",
+                  c.experiment.steps));
+}
+
+void print_figure_2_6(const Context& c, const rl::lessons::ParameterStudyFigure& f) {
   const std::vector<std::string> labels = {"ε-greedy (ε)", "gradient bandit (α)", "UCB (c)",
                                            "optimistic greedy (Q1)"};
   const std::vector<std::string> methods = {"ε-greedy", "the gradient bandit", "UCB",
                                             "optimistic greedy (α = 0.1)"};
   const std::vector<std::string> symbols = {"ε", "α", "c", "Q1"};
-  int agents = 0;
-  for (const AgentFamily& f : families) agents += static_cast<int>(f.values.size());
-  c.heading("A parameter study — Sutton & Barto, Figure 2.6",
-            setup_line(c, c.testbed, fmt::format("{} agents", agents)));
-  c.formula(
-      fmt::format("y = average reward over the first {} steps = (1/T) Σ_t R_t, mean over runs",
-                  c.experiment.steps));
-  ExperimentOptions options = c.experiment;
-  rl::text::ProgressBar bar("Figure 2.6 runs", options.runs, !c.out.quick(), c.out.style().unicode);
-  int shown = 0;
-  options.progress = [&](int done) {
-    bar.advance(done - shown);
-    shown = done;
-  };
-  const std::vector<StudyCurve> study = parameter_study(c.testbed, families, options);
-  bar.finish();
-
+  const std::vector<StudyCurve>& study = f.curves;
   std::vector<rl::text::Series> series;
-  for (std::size_t f = 0; f < study.size(); ++f) {
-    rl::text::Series s{.name = labels[f], .y = {}, .x = {}};
-    for (std::size_t i = 0; i < study[f].values.size(); ++i) {
-      s.x.push_back(std::log2(study[f].values[i]));
-      s.y.push_back(study[f].average_reward[i].mean);
+  for (std::size_t i = 0; i < study.size(); ++i) {
+    rl::text::Series s{.name = labels[i], .y = {}, .x = {}};
+    for (std::size_t j = 0; j < study[i].values.size(); ++j) {
+      s.x.push_back(std::log2(study[i].values[j]));
+      s.y.push_back(study[i].average_reward[j].mean);
     }
     series.push_back(std::move(s));
   }
@@ -384,22 +511,18 @@ void figure_2_6(const Context& c) {
   for (int e = -7; e <= 2; ++e) table.columns.push_back(power_of_two_label(e));
   table.default_precision = 2;
   std::string best_text;
-  for (std::size_t f = 0; f < study.size(); ++f) {
+  for (std::size_t i = 0; i < study.size(); ++i) {
     std::vector<rl::text::Cell> row(10);
-    std::size_t best = 0;
-    for (std::size_t i = 0; i < study[f].values.size(); ++i) {
-      const int e = static_cast<int>(std::lround(std::log2(study[f].values[i])));
-      row[static_cast<std::size_t>(e + 7)] = study[f].average_reward[i].mean;
-      if (study[f].average_reward[i].mean > study[f].average_reward[best].mean) best = i;
-    }
-    table.add_row(labels[f], row);
-    best_text += fmt::format(
-        "{}{} at {} = {}",
-        f == 0                  ? ""
-        : f + 1 == study.size() ? " and "
-                                : ", ",
-        methods[f], symbols[f],
-        power_of_two_label(static_cast<int>(std::lround(std::log2(study[f].values[best])))));
+    for (std::size_t j = 0; j < study[i].values.size(); ++j)
+      row[static_cast<std::size_t>(log2_of(study[i].values[j]) + 7)] =
+          study[i].average_reward[j].mean;
+    table.add_row(labels[i], row);
+    best_text += fmt::format("{}{} at {} = {}",
+                             i == 0                  ? ""
+                             : i + 1 == study.size() ? " and "
+                                                     : ", ",
+                             methods[i], symbols[i],
+                             power_of_two_label(log2_of(study[i].values[f.best[i]])));
   }
   c.out.table(table);
   c.notice(fmt::format(
@@ -413,56 +536,16 @@ void figure_2_6(const Context& c) {
 // -----------------------------------------------------------------------------------------------
 // The regret view of the course notes
 
-void regret_section(const Context& c) {
-  const int k = c.settings.arms;
-  const int horizon = c.settings.horizon;
-  // Bernoulli arms with evenly spaced means 0.9 ... 0 (for k = 10: 0.9, 0.8, ..., 0).
-  TestbedOptions coins{.arms = k, .kind = ArmKind::Bernoulli};
-  for (int a = 0; a < k; ++a)
-    coins.fixed_means.push_back(k == 1 ? 0.9 : 0.9 * (1.0 - a / (k - 1.0)));
-  // Explore-first tuned to T (course notes): N ≈ (T/K)^(2/3) (ln T)^(1/3).
-  const int tuned = std::max(
-      1, static_cast<int>(std::lround(std::pow(static_cast<double>(horizon) / k, 2.0 / 3.0) *
-                                      std::cbrt(std::log(static_cast<double>(horizon))))));
-  std::vector<int> ns = {10, tuned / 10, tuned};
-  std::sort(ns.begin(), ns.end());
-  ns.erase(std::unique(ns.begin(), ns.end()), ns.end());
-  ns.erase(std::remove_if(ns.begin(), ns.end(),
-                          [&](int n) { return n < 1 || static_cast<long long>(n) * k > horizon; }),
-           ns.end());
-  if (ns.empty()) ns.push_back(1);  // so many arms that even N = 1 does not fit in T
-
-  std::vector<Agent> agents = {EpsilonGreedy(k, {.epsilon = 1.0})};
-  std::vector<std::string> labels = {"uniform"};
-  std::vector<std::string> theory = {"T"};
-  for (int n : ns) {
-    agents.push_back(ExploreFirst(k, {.pulls_per_arm = n}));
-    labels.push_back(fmt::format("explore-first N={}{}", n, n == tuned ? " (tuned)" : ""));
-    theory.push_back(n == tuned ? "O(T^(2/3) (K ln T)^(1/3))" : "T if it commits wrongly");
-  }
-  agents.push_back(EpsilonGreedy(k, {.epsilon = 0.1}));
-  labels.push_back("ε = 0.1");
-  theory.push_back("T");
-  agents.push_back(EpsilonGreedy(k, {.epsilon = 1.0, .schedule = EpsilonDecay::CourseNotes}));
-  labels.push_back("ε_t = (K ln t / t)^(1/3)");
-  theory.push_back("O(T^(2/3) (K ln T)^(1/3))");
-  agents.push_back(Ucb::ucb1(k));
-  labels.push_back("UCB1");
-  theory.push_back("ln T");
-
-  ExperimentOptions options = c.experiment;
-  options.runs = c.settings.regret_runs;
-  options.steps = horizon;
-  options.record_steps = log_spaced_steps(horizon, 60);
-
+void print_regret_heading(const Context& c) {
+  const TestbedOptions coins = rl::lessons::regret_arms(c.settings.arms);
+  const std::vector<double>& means = coins.fixed_means;
   c.heading(
       "Regret: how fast do the mistakes add up? — course notes, The Multi-Armed Bandit Problem",
-      fmt::format("{} runs × T = {} steps · {} Bernoulli arms, means {}", options.runs,
-                  with_commas(horizon), k,
-                  k >= 3
-                      ? fmt::format("{:g}, {:g}, ..., {:g}", coins.fixed_means[0],
-                                    coins.fixed_means[1], coins.fixed_means.back())
-                      : fmt::format("{:g}, {:g}", coins.fixed_means[0], coins.fixed_means.back())));
+      fmt::format("{} runs × T = {} steps · {} Bernoulli arms, means {}", c.settings.regret_runs,
+                  with_commas(c.settings.horizon), coins.arms,
+                  coins.arms >= 3
+                      ? fmt::format("{:g}, {:g}, ..., {:g}", means[0], means[1], means.back())
+                      : fmt::format("{:g}, {:g}", means[0], means.back())));
   c.formula("ρ_T = T μ* − Σ_t E[R_t]   (cumulative regret; charted: Σ_t μ* − q*(A_t))");
   c.formula("Hoeffding, rewards in [0,1]:  P( |Q(a) − μ(a)| ≤ √(2 ln T / N_a) ) ≥ 1 − 2/T²");
   c.line("  uniform        every arm equally often: ρ_T = T (μ* − mean of μ), linear in T");
@@ -474,18 +557,14 @@ void regret_section(const Context& c) {
   c.line("  UCB1           optimism: Q(a) + √(2 ln t / N(a)) ≥ μ(a) with high probability, so");
   c.line("                 a bad arm (gap Δ) is pulled O(ln T/Δ²) times: ρ_T = O(Σ ln T/Δ)");
   c.line();
+}
 
-  rl::text::ProgressBar bar("regret runs", options.runs, !c.out.quick(), c.out.style().unicode);
-  int shown = 0;
-  options.progress = [&](int done) {
-    bar.advance(done - shown);
-    shown = done;
-  };
-  const ExperimentResult r = run_experiment(coins, agents, options);
-  bar.finish();
+void print_regret(const Context& c, const rl::lessons::RegretFigure& f) {
+  const ExperimentResult& r = f.result;
+  const int horizon = r.steps.back();
   std::vector<rl::text::Series> series;
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
-    rl::text::Series s{.name = labels[i], .y = {}, .x = {}};
+    rl::text::Series s{.name = f.labels[i], .y = {}, .x = {}};
     for (std::size_t j = 0; j < r.steps.size(); ++j) {
       s.x.push_back(r.steps[j]);
       const double v = r.agents[i].pseudo_regret.mean[j];
@@ -502,24 +581,21 @@ void regret_section(const Context& c) {
                .height = 14,
                .log_x = true});
 
-  const int from = std::max(2, horizon / 10);
   rl::text::Table table;
   table.title = fmt::format(
       "Regret: regret at T = {} and its growth exponent b (ρ_T ≈ a T^b, fitted on "
       "T = {}..{})",
-      horizon, from, horizon);
+      horizon, f.fit_from, horizon);
   table.row_label_header = "agent";
   table.columns = {"regret ρ_T", "± SE", "pseudo-regret", "b", "theory"};
   table.precision = {0, 0, 0, 2, 0};
-  std::vector<double> exponents;
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
     const AgentResult& a = r.agents[i];
-    const double b = growth_exponent(r.steps, a.pseudo_regret.mean, from, horizon);
-    exponents.push_back(b);
-    table.add_row(labels[i], {a.regret.mean.back(), a.regret.std_error.back(),
-                              a.pseudo_regret.mean.back(), b, theory[i]});
+    table.add_row(f.labels[i], {a.regret.mean.back(), a.regret.std_error.back(),
+                                a.pseudo_regret.mean.back(), f.exponents[i], f.theory[i]});
   }
   c.out.table(table);
+  const std::vector<double>& b = f.exponents;
   c.notice(fmt::format(
       "uniform exploration and a constant ε pay a fixed price every step, so their regret grows "
       "linearly (b ≈ {:.2f} and {:.2f}). Explore-first pays N·K pulls up front and is then flat "
@@ -530,25 +606,19 @@ void regret_section(const Context& c) {
       "constant at this T. UCB1's optimism, built on the same Hoeffding bound, tries a bad arm "
       "only about ln T / Δ² times and adapts to the instance without knowing T: its regret grows "
       "like ln T, the flattest curve (b ≈ {:.2f}; ln T itself has b = 1/ln T ≈ {:.2f}).",
-      exponents[0], exponents[exponents.size() - 3], ns.front(), exponents[1],
-      exponents[exponents.size() - 2], exponents.back(),
+      b[0], b[b.size() - 3], f.explore_first_pulls.front(), b[1], b[b.size() - 2], b.back(),
       1.0 / std::log(static_cast<double>(horizon))));
 }
 
 // -----------------------------------------------------------------------------------------------
 // --agents LIST
 
-void custom_agents(const Context& c, const std::vector<Agent>& agents) {
-  std::vector<std::string> labels;
-  for (const Agent& a : agents) labels.push_back(name(a));
-  c.heading("Your agents on the testbed", setup_line(c, c.testbed, ""));
-  const Clock::time_point start = Clock::now();
-  const ExperimentResult r = run(c, c.testbed, agents);
-  const double elapsed = seconds_since(start);
-  reward_chart(c, r, labels, "Your agents: average reward");
-  optimal_chart(c, r, labels, "Your agents: % optimal action");
-  summary_table(c, r, labels, "Your agents", "agent");
-  c.line(fmt::format("  {} pulls in {:.2f} s ({} threads)", with_commas(r.pulls), elapsed,
+void print_agents(const Context& c, const BanditFigure& f, double elapsed) {
+  c.heading("Your agents on the testbed", setup_line(c, f.testbed, ""));
+  reward_chart(c, f, "Your agents: average reward");
+  optimal_chart(c, f, "Your agents: % optimal action");
+  summary_table(c, f, "Your agents", "agent");
+  c.line(fmt::format("  {} pulls in {:.2f} s ({} threads)", with_commas(f.result.pulls), elapsed,
                      c.experiment.threads));
 }
 
@@ -596,12 +666,11 @@ int run_lesson_bandits(int argc, char** argv) {
   }
   const Context c{.out = out,
                   .settings = s,
-                  .testbed = testbed,
-                  .experiment = {.runs = s.runs,
+                  .experiment = {.testbed = testbed,
+                                 .runs = s.runs,
                                  .steps = s.steps,
                                  .seed = out.seed(),
-                                 .threads = s.threads,
-                                 .record_steps = {}}};
+                                 .threads = s.threads}};
 
   if (!s.agents.empty()) {
     std::vector<Agent> agents;
@@ -616,31 +685,55 @@ int run_lesson_bandits(int argc, char** argv) {
             "--agents: '{}' needs rewards in [0, 1]; add --bernoulli for Bernoulli arms", name(a)));
       }
     }
-    custom_agents(c, agents);
+    const Clock::time_point run_start = Clock::now();
+    const BanditFigure f = rl::lessons::agents_figure(c.experiment, agents);
+    print_agents(c, f, seconds_since(run_start));
     return 0;
   }
   const auto wanted = [&](const char* name) { return s.section == "all" || s.section == name; };
   if (wanted("2.2")) {
-    figure_2_2(c);
+    const Clock::time_point run_start = Clock::now();
+    const BanditFigure f = rl::lessons::epsilon_greedy_figure(
+        {.experiment = c.experiment, .tracking_alpha = s.nonstationary ? 0.1 : 0.0});
+    print_figure_2_2(c, f, seconds_since(run_start));
     out.pause("Figure 2.2");
   }
   if (wanted("2.3")) {
-    figure_2_3(c);
+    print_figure_2_3(
+        c, rl::lessons::optimistic_figure({.experiment = c.experiment, .epsilon = s.epsilon}));
     out.pause("Figure 2.3");
   }
   if (wanted("2.4")) {
-    figure_2_4(c);
+    print_figure_2_4(c,
+                     rl::lessons::ucb_figure({.experiment = c.experiment, .epsilon = s.epsilon}));
     out.pause("Figure 2.4");
   }
   if (wanted("2.5")) {
-    figure_2_5(c);
+    print_figure_2_5(c, rl::lessons::gradient_figure({.experiment = c.experiment}));
     out.pause("Figure 2.5");
   }
   if (wanted("2.6")) {
-    figure_2_6(c);
+    print_figure_2_6_heading(c);
+    RunsBar bar(c, "Figure 2.6 runs", s.runs);
+    rl::lessons::BanditExperiment experiment = c.experiment;
+    experiment.progress = bar.progress();
+    const rl::lessons::ParameterStudyFigure f = rl::lessons::parameter_study_figure(experiment);
+    bar.bar.finish();
+    print_figure_2_6(c, f);
     out.pause("Figure 2.6");
   }
-  if (wanted("regret")) regret_section(c);
+  if (wanted("regret")) {
+    print_regret_heading(c);
+    RunsBar bar(c, "regret runs", s.regret_runs);
+    const rl::lessons::RegretFigure f = rl::lessons::regret_figure({.arms = s.arms,
+                                                                    .horizon = s.horizon,
+                                                                    .runs = s.regret_runs,
+                                                                    .seed = out.seed(),
+                                                                    .threads = s.threads,
+                                                                    .progress = bar.progress()});
+    bar.bar.finish();
+    print_regret(c, f);
+  }
   out.line();
   out.line(
       fmt::format("  lesson-bandits finished in {:.2f} s of wall time.", seconds_since(start)));
@@ -649,14 +742,11 @@ int run_lesson_bandits(int argc, char** argv) {
 
 // The tour's picture: Fig 2.2's average-reward curves, on 200 runs instead of 2000.
 void preview_bandits(rl::cli::Output& out) {
-  const std::vector<Agent> agents = {EpsilonGreedy(10, {.epsilon = 0.0}),
-                                     EpsilonGreedy(10, {.epsilon = 0.01}),
-                                     EpsilonGreedy(10, {.epsilon = 0.1})};
-  const ExperimentResult r =
-      run_experiment(TestbedOptions{}, agents, {.runs = 200, .steps = 1000, .seed = out.seed()});
-  const std::vector<std::string> labels = {"greedy", "ε = 0.01", "ε = 0.1"};
+  BanditFigure f =
+      rl::lessons::epsilon_greedy_figure({.experiment = {.runs = 200, .seed = out.seed()}});
+  f.labels[0] = "greedy";
   out.line(rl::text::render_line_chart(
-      series_of(r, labels, &AgentResult::reward),
+      series_of(f, &AgentResult::reward),
       {.title = "Average reward on the 10-armed testbed (Fig 2.2, 200 runs)",
        .x_label = "steps",
        .y_label = "",
