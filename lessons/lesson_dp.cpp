@@ -9,6 +9,9 @@
 //   6. FrozenLake 4×4, slippery: V* and π* at the γ of --gamma.
 // With --problem NAME or --map FILE the lesson runs sections 1, 3 and the v*/π* picture on that
 // problem instead. --trace prints every backup of the --state, --step pauses between sweeps.
+//
+// Each section computes its numbers with a function of lessons/lesson_dp.hpp (defined at the end
+// of this file, in namespace rl::lessons) and then prints them (section_evaluation, ...).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
