@@ -219,6 +219,20 @@ TEST(LessonDpFigure41, InPlaceSweepsConvergeFaster) {
   EXPECT_LT(figure_4_1().in_place_sweeps, figure_4_1().sweeps);
 }
 
+TEST(LessonDpFigure41, StoppedEarlyTheLastSnapshotSaysSo) {
+  // --problem and --map run the same section; a model that needs more sweeps than allowed ends
+  // with v_5, titled as not converged.
+  const EvaluationFigure fig = policy_evaluation_figure(
+      mdp::small_gridworld_4_1(), {.max_sweeps = 5, .find_first_optimal = false});
+  EXPECT_FALSE(fig.converged);
+  EXPECT_EQ(fig.sweeps, 5);
+  ASSERT_EQ(fig.snapshots.size(), 5u);  // k = 0, 1, 2, 3 and the last, 5
+  EXPECT_EQ(fig.snapshots.back().k, "5");
+  EXPECT_EQ(fig.snapshots.back().title, "k = 5 (not converged)");
+  EXPECT_FALSE(fig.first_optimal_k.has_value());
+  EXPECT_FALSE(fig.in_place_converged);
+}
+
 TEST(LessonDpFigure41, TheTraceSeesEverySweep) {
   int calls = 0;
   policy_evaluation_figure(mdp::small_gridworld_4_1(), {.find_first_optimal = false},
