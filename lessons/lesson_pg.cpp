@@ -7,6 +7,11 @@
 // one chart and the comparison table (steps to 475, best test score ± std, steps/s), with
 // --seeds N the per-seed steps to 475; the trained policy's π(right) over (θ, θ̇) as a grid;
 // 3. PPO's clipped objective L^CLIP against the ratio for A > 0 and A < 0 (the PPO paper's Fig 1).
+//
+// The corridor, the clipped objective and the summaries of the CartPole runs are computed apart
+// from their printing (lessons/lesson_pg.hpp) and tested in tests/lessons/lesson_pg_test.cpp.
+#include "lessons/lesson_pg.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,6 +41,93 @@
 #include "lessons/text/chart.hpp"
 #include "lessons/text/surface.hpp"
 #include "lessons/text/table.hpp"
+
+namespace rl::lessons {
+
+CorridorFigure corridor_figure(int episodes, int runs, std::uint64_t seed) {
+  CorridorFigure f;
+  f.episodes = episodes;
+  f.runs = runs;
+  for (int i = 1; i <= 99; ++i) {
+    f.p.push_back(i / 100.0);
+    f.v.push_back(deep::short_corridor_start_value(f.p.back()));
+  }
+  const double p_star = deep::short_corridor_optimal_probability();
+  for (const auto& [name, p] : {std::pair{"epsilon-greedy left (epsilon 0.1)", 0.05},
+                                std::pair{"epsilon-greedy right (epsilon 0.1)", 0.95},
+                                std::pair{"optimal stochastic, p* = 2 - sqrt 2", p_star}}) {
+    f.policies.push_back({name, p, deep::short_corridor_start_value(p)});
+  }
+  const auto start = std::chrono::steady_clock::now();
+  f.figure_13_1 = deep::short_corridor_figure_13_1(episodes, runs, seed);
+  f.figure_13_2 = deep::short_corridor_figure_13_2(episodes, runs, seed);
+  f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  f.optimum.assign(static_cast<std::size_t>(episodes), deep::short_corridor_start_value(p_star));
+  return f;
+}
+
+ClipFigure clip_figure(double epsilon) {
+  ClipFigure f;
+  for (int i = 0; i <= 200; ++i) {
+    const double ratio = i / 100.0;
+    f.ratio.push_back(ratio);
+    f.plus.push_back(deep::ppo_clip_objective(ratio, 1.0, epsilon));
+    f.minus.push_back(deep::ppo_clip_objective(ratio, -1.0, epsilon));
+  }
+  for (const auto& [ratio, a] :
+       {std::pair{1.5, 1.0}, std::pair{1.1, 1.0}, std::pair{0.5, 1.0}, std::pair{0.5, -1.0},
+        std::pair{0.9, -1.0}, std::pair{1.5, -1.0}}) {
+    f.rows.push_back({ratio, a, deep::ppo_clip_objective(ratio, a, epsilon),
+                      deep::ppo_clip_objective_gradient(ratio, a, epsilon)});
+  }
+  return f;
+}
+
+int episodes_to_solve(const cli::PolicyRun& run, double threshold) {
+  int episodes = 0;
+  for (const deep::EpochRecord& e : run.result.epochs) {
+    episodes += e.train_episodes;
+    if (e.test.mean_return >= threshold) return episodes;
+  }
+  return -1;
+}
+
+double recent_spread(const std::vector<double>& returns, int n) {
+  const std::size_t k = std::min(returns.size(), static_cast<std::size_t>(n));
+  if (k == 0) return std::numeric_limits<double>::quiet_NaN();
+  const auto first = returns.end() - static_cast<std::ptrdiff_t>(k);
+  const double mean = std::accumulate(first, returns.end(), 0.0) / static_cast<double>(k);
+  double squares = 0.0;
+  for (auto it = first; it != returns.end(); ++it) squares += (*it - mean) * (*it - mean);
+  return std::sqrt(squares / static_cast<double>(k));
+}
+
+BaselineRow baseline_row(const cli::PolicyRun& run, double threshold, int last) {
+  const std::vector<double>& g = run.result.episode_returns;
+  const std::size_t k = std::min(g.size(), static_cast<std::size_t>(last));
+  const double sum = std::accumulate(g.end() - static_cast<std::ptrdiff_t>(k), g.end(), 0.0);
+  return {.name = run.name,
+          .episodes_to_solve = episodes_to_solve(run, threshold),
+          .spread = recent_spread(g, last),
+          .mean = k == 0 ? 0.0 : sum / static_cast<double>(k)};
+}
+
+SeedSummary summary_over_seeds(const std::vector<std::vector<cli::PolicyRun>>& per_seed,
+                               std::size_t learner, double threshold, int last) {
+  SeedSummary summary;
+  summary.name = per_seed.front()[learner].name;
+  for (const std::vector<cli::PolicyRun>& seed_runs : per_seed) {
+    const cli::PolicyRun& r = seed_runs[learner];
+    const bool solved_once = episodes_to_solve(r, threshold) > 0;
+    summary.solved += solved_once ? 1 : 0;
+    summary.fell_back += solved_once && r.result.epochs.back().test.mean_return < threshold;
+    summary.mean_spread +=
+        recent_spread(r.result.episode_returns, last) / static_cast<double>(per_seed.size());
+  }
+  return summary;
+}
+
+}  // namespace rl::lessons
 
 namespace {
 
@@ -75,14 +167,10 @@ void print_corridor(rl::cli::Output& out, const Settings& s) {
               "are reversed.\nThe features x(s, right) = [1, 0], x(s, left) = [0, 1] allow only "
               "one probability p = pi(right) everywhere");
   out.formula("v(start) = (2p - 4) / (p (1 - p))     (from the three Bellman equations)");
-  const double p_star = rl::deep::short_corridor_optimal_probability();
-  std::vector<double> x, y;
-  for (int i = 1; i <= 99; ++i) {
-    const double p = i / 100.0;
-    x.push_back(p);
-    y.push_back(rl::deep::short_corridor_start_value(p));
-  }
-  out.chart({{.name = "v(start)", .y = y, .x = x}},
+  const int episodes = out.quick() ? 100 : s.corridor_episodes;
+  const int runs = out.quick() ? 10 : s.corridor_runs;
+  const rl::lessons::CorridorFigure f = rl::lessons::corridor_figure(episodes, runs, out.seed());
+  out.chart({{.name = "v(start)", .y = f.v, .x = f.p}},
             {.title = "Value of the start state against the probability of right",
              .x_label = "p = pi(right)",
              .y_label = "v",
@@ -95,33 +183,19 @@ void print_corridor(rl::cli::Output& out, const Settings& s) {
   t.row_label_header = "policy";
   t.columns = {"p = pi(right)", "v(start)"};
   t.precision = {4, 2};
-  t.add_row("epsilon-greedy left (epsilon 0.1)",
-            {0.05, rl::deep::short_corridor_start_value(0.05)});
-  t.add_row("epsilon-greedy right (epsilon 0.1)",
-            {0.95, rl::deep::short_corridor_start_value(0.95)});
-  t.add_row("optimal stochastic, p* = 2 - sqrt 2",
-            {p_star, rl::deep::short_corridor_start_value(p_star)});
+  for (const rl::lessons::CorridorPolicy& policy : f.policies) {
+    t.add_row(policy.name, {policy.p, policy.v});
+  }
   out.table(t);
   out.notice(
       "an action-value method with epsilon-greedy choice can only pick p = 0.05 or 0.95 here, "
       "because all states look alike; the best policy is stochastic, and a policy-gradient "
       "method can learn it directly. A deterministic policy never reaches the goal at all.");
 
-  const int episodes = out.quick() ? 100 : s.corridor_episodes;
-  const int runs = out.quick() ? 10 : s.corridor_runs;
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<rl::deep::LearningCurve> fig1 =
-      rl::deep::short_corridor_figure_13_1(episodes, runs, out.seed());
-  const std::vector<rl::deep::LearningCurve> fig2 =
-      rl::deep::short_corridor_figure_13_2(episodes, runs, out.seed());
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::vector<double> optimum(static_cast<std::size_t>(episodes),
-                                    rl::deep::short_corridor_start_value(p_star));
   for (const auto& [figure, curves, formula] :
-       {std::tuple{"REINFORCE on the short corridor - Figure 13.1", &fig1,
+       {std::tuple{"REINFORCE on the short corridor - Figure 13.1", &f.figure_13_1,
                    "theta <- theta + alpha gamma^t G_t grad ln pi(A_t | S_t, theta)      (13.8)"},
-        std::tuple{"REINFORCE with a baseline - Figure 13.2", &fig2,
+        std::tuple{"REINFORCE with a baseline - Figure 13.2", &f.figure_13_2,
                    "delta = G_t - v(S_t, w);   w <- w + alpha_w delta grad v(S_t, w);\n"
                    "theta <- theta + alpha_theta gamma^t delta grad ln pi(A_t | S_t, theta)   "
                    "(13.11)"}}) {
@@ -135,7 +209,7 @@ void print_corridor(rl::cli::Output& out, const Settings& s) {
       series.push_back({.name = c.label, .y = rl::cli::moving_average(c.mean_return, 10), .x = {}});
       unsmoothed.push_back({.name = c.label, .y = c.mean_return, .x = {}});
     }
-    series.push_back({.name = "v* = -11.66", .y = optimum, .x = {}});
+    series.push_back({.name = "v* = -11.66", .y = f.optimum, .x = {}});
     out.chart(series,
               {.title = "Total reward per episode (moving average of 10)",
                .x_label = "episode",
@@ -146,7 +220,7 @@ void print_corridor(rl::cli::Output& out, const Settings& s) {
                .y_max = -10.0},
               unsmoothed);
   }
-  out.line(fmt::format("  both figures: {} episodes in {:.2f} s", 5 * episodes * runs, seconds));
+  out.line(fmt::format("  both figures: {} episodes in {:.2f} s", 5 * episodes * runs, f.seconds));
   out.line();
   out.notice(
       "with alpha = 2^-12 REINFORCE climbs fastest, with 2^-14 slowest, and all approach the "
@@ -212,28 +286,6 @@ PolicyRun train_reinforce(rl::cli::Output& out, rl::deep::Reinforce& agent, Rng&
                                        .csv_path = {}},
                                       "CartPole-v1", true,
                                       fmt::format("{}-seed{}", stem, seed_number));
-}
-
-// The training episodes before the first test checkpoint at or above 475 (the sum of the
-// epochs' train_episodes up to it), or −1.
-int episodes_to_solve(const PolicyRun& run) {
-  int episodes = 0;
-  for (const rl::deep::EpochRecord& e : run.result.epochs) {
-    episodes += e.train_episodes;
-    if (e.test.mean_return >= kSolved) return episodes;
-  }
-  return -1;
-}
-
-// Population standard deviation of the last `n` training returns.
-double recent_spread(const std::vector<double>& returns, int n) {
-  const std::size_t k = std::min(returns.size(), static_cast<std::size_t>(n));
-  if (k == 0) return std::numeric_limits<double>::quiet_NaN();
-  const auto first = returns.end() - static_cast<std::ptrdiff_t>(k);
-  const double mean = std::accumulate(first, returns.end(), 0.0) / static_cast<double>(k);
-  double squares = 0.0;
-  for (auto it = first; it != returns.end(); ++it) squares += (*it - mean) * (*it - mean);
-  return std::sqrt(squares / static_cast<double>(k));
 }
 
 struct CartPoleRuns {
@@ -399,16 +451,12 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
   noise.row_label_header = "method";
   noise.columns = {"episodes to 475", "std of the last 200 returns", "mean of the last 200"};
   noise.precision = {0, 1, 1};
-  for (int i = 0; i < 2 && i < static_cast<int>(runs.size()); ++i) {
-    const std::vector<double>& g = runs[static_cast<std::size_t>(i)].result.episode_returns;
-    const std::size_t k = std::min<std::size_t>(g.size(), 200);
-    const double mean =
-        k == 0 ? 0.0 : std::accumulate(g.end() - static_cast<std::ptrdiff_t>(k), g.end(), 0.0) / k;
-    const int solved = episodes_to_solve(runs[static_cast<std::size_t>(i)]);
-    noise.add_row(runs[static_cast<std::size_t>(i)].name,
-                  {solved > 0 ? rl::text::Cell(static_cast<double>(solved))
-                              : rl::text::Cell(std::string("never")),
-                   recent_spread(g, 200), mean});
+  for (std::size_t i = 0; i < 2 && i < runs.size(); ++i) {
+    const rl::lessons::BaselineRow row = rl::lessons::baseline_row(runs[i], kSolved, 200);
+    noise.add_row(row.name, {row.episodes_to_solve > 0
+                                 ? rl::text::Cell(static_cast<double>(row.episodes_to_solve))
+                                 : rl::text::Cell(std::string("never")),
+                             row.spread, row.mean});
   }
   out.table(noise);
   if (out.writes_csv()) {  // every learner of every seed, one row each
@@ -445,7 +493,8 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
     out.table(rl::cli::per_seed_table(
         fmt::format("Steps to 475 (REINFORCE: episodes) for {} seeds", seeds), per_seed,
         [](std::size_t learner, const PolicyRun& r) -> long long {
-          return learner < 2 ? episodes_to_solve(r) : r.result.first_step_reaching(kSolved);
+          return learner < 2 ? rl::lessons::episodes_to_solve(r, kSolved)
+                             : r.result.first_step_reaching(kSolved);
         },
         "solved"));
     rl::text::Table t;
@@ -454,17 +503,10 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
     t.columns = {"seeds solving", "mean std of the last 200", "seeds falling back"};
     t.precision = {0, 1, 0};
     for (std::size_t i = 0; i < 2; ++i) {
-      int solved = 0, fell_back = 0;
-      double spread = 0.0;
-      for (const std::vector<PolicyRun>& seed_runs : per_seed) {
-        const PolicyRun& r = seed_runs[i];
-        const bool solved_once = episodes_to_solve(r) > 0;
-        solved += solved_once ? 1 : 0;
-        fell_back += solved_once && r.result.epochs.back().test.mean_return < kSolved ? 1 : 0;
-        spread += recent_spread(r.result.episode_returns, 200) / seeds;
-      }
-      t.add_row(per_seed.front()[i].name,
-                {fmt::format("{} of {}", solved, seeds), spread, static_cast<double>(fell_back)});
+      const rl::lessons::SeedSummary summary =
+          rl::lessons::summary_over_seeds(per_seed, i, kSolved, 200);
+      t.add_row(summary.name, {fmt::format("{} of {}", summary.solved, seeds), summary.mean_spread,
+                               static_cast<double>(summary.fell_back)});
     }
     out.table(t);
     out.line(
@@ -493,14 +535,9 @@ void print_clip(rl::cli::Output& out, const Settings& s) {
                           "positive and a negative advantage, epsilon = {}",
                           number(eps)));
   out.formula("L^CLIP(r) = min( r A, clip(r, 1 - eps, 1 + eps) A )      (PPO paper, eq. 7)");
-  std::vector<double> r, plus, minus;
-  for (int i = 0; i <= 200; ++i) {
-    const double ratio = i / 100.0;
-    r.push_back(ratio);
-    plus.push_back(rl::deep::ppo_clip_objective(ratio, 1.0, eps));
-    minus.push_back(rl::deep::ppo_clip_objective(ratio, -1.0, eps));
-  }
-  out.chart({{.name = "A = +1", .y = plus, .x = r}, {.name = "A = -1", .y = minus, .x = r}},
+  const rl::lessons::ClipFigure f = rl::lessons::clip_figure(eps);
+  out.chart({{.name = "A = +1", .y = f.plus, .x = f.ratio},
+             {.name = "A = -1", .y = f.minus, .x = f.ratio}},
             {.title = "L^CLIP against r = pi(a|s) / pi_old(a|s)",
              .x_label = "r",
              .y_label = "L^CLIP",
@@ -512,10 +549,9 @@ void print_clip(rl::cli::Output& out, const Settings& s) {
   t.title = "Some values, and the gradient that reaches the policy";
   t.columns = {"r", "A", "L^CLIP", "dL/dr"};
   t.precision = {2, 0, 2, 2};
-  for (const auto& [ratio, a] : {std::pair{1.5, 1.0}, std::pair{1.1, 1.0}, std::pair{0.5, 1.0},
-                                 std::pair{0.5, -1.0}, std::pair{0.9, -1.0}, std::pair{1.5, -1.0}})
-    t.add_row({ratio, a, rl::deep::ppo_clip_objective(ratio, a, eps),
-               rl::deep::ppo_clip_objective_gradient(ratio, a, eps)});
+  for (const rl::lessons::ClipRow& row : f.rows) {
+    t.add_row({row.ratio, row.advantage, row.objective, row.gradient});
+  }
   out.table(t);
   out.notice(fmt::format(
       "for A > 0 the objective stops growing once r passes 1 + eps = {0}, and for A < 0 once r "
