@@ -5,10 +5,13 @@
 // after 10 ... 10000 iterations; the tree to a chosen depth; how the move choice converges to the
 // minimax answer; AlphaZero's PUCT with priors; MCTS planning in a gridworld through a simulator;
 // tournaments against alpha-beta and random play. --play: play against a bot in the terminal.
+#include "lessons/lesson_mcts.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,6 +47,7 @@ using rl::planning::ConnectFour;
 using rl::planning::Mcts;
 using rl::planning::MctsChildStats;
 using rl::planning::MctsOptions;
+using rl::planning::MctsTrace;
 using rl::planning::TicTacToe;
 
 struct Settings {
@@ -69,40 +73,26 @@ char mark(int player) {
   return player == 0 ? 'X' : 'O';
 }
 
-// X took a corner, O the centre, X the opposite corner: O must take an edge (a corner loses).
-TicTacToe::State lesson_position(const TicTacToe& game) {
-  return rl::planning::play_sequence(game, {0, 4, 8});
-}
-
 std::string score_text(double score) {
   return std::isinf(score) ? "inf" : fmt::format("{:.3f}", score);
 }
 
-void trace_one_iteration(rl::cli::Output& out, const Settings& settings) {
-  using namespace rl::planning;
+void print_trace(rl::cli::Output& out, const Settings& settings) {
   const TicTacToe game;
-  const TicTacToe::State root = lesson_position(game);
+  const rl::lessons::TracedIteration t =
+      rl::lessons::traced_iteration({.c = settings.c, .seed = out.seed()});
+  const auto& tree = t.tree;
   out.heading("MCTS in four steps: one iteration, traced",
               "Tic-tac-toe, O to move; W counts wins (+1) and losses (-1) for the player who "
               "made the move");
   out.formula(
       fmt::format("UCT(s,a) = Q(s,a) + c {} sqrt( ln N(s) / N(s,a) ),   Q = W / N,   c = {:.3f}",
                   out.glyph("·", "*"), settings.c));
-  out.print(game.render(root, board_style(out)));
-  RolloutEvaluator<> evaluator;
-  evaluator.set_recording(true);
-  Mcts<TicTacToe> mcts(game, {.uct_c = settings.c}, evaluator);
-  mcts.set_root(root);
-  rl::Rng rng = rl::make_rng(out.seed(), 1);
-  const int warmup = 40;
-  for (int i = 0; i < warmup; ++i) mcts.iterate(rng);
+  out.print(game.render(t.root, board_style(out)));
   out.line(
       fmt::format("  After {} iterations the root's children have all been visited; "
                   "iteration {} goes like this.",
-                  warmup, warmup + 1));
-  MctsTrace trace;
-  mcts.iterate(rng, &trace);
-  const auto& tree = mcts.tree();
+                  t.warmup, t.warmup + 1));
 
   auto path_name = [&](int node) {
     std::string name;
@@ -118,7 +108,7 @@ void trace_one_iteration(rl::cli::Output& out, const Settings& settings) {
   out.line();
   out.line("  1. Selection: at each fully expanded node take the child with the highest UCT.");
   out.line();
-  for (const MctsTrace::Selection& step : trace.selection) {
+  for (const MctsTrace::Selection& step : t.trace.selection) {
     // The statistics as they were before this iteration's backup.
     rl::text::Table table;
     const int before = tree[step.node].visits - 1;
@@ -137,25 +127,26 @@ void trace_one_iteration(rl::cli::Output& out, const Settings& settings) {
     }
     out.table(table);
   }
-  const int leaf = trace.leaf;
+  const int leaf = t.trace.leaf;
   out.line(
       fmt::format("  2. Expansion: the node reached ({}) has unvisited children; one, {} {}, is "
                   "added.",
                   path_name(tree[leaf].parent), mark(tree[leaf].player), tree[leaf].action));
   std::string moves;
   TicTacToe::State s = tree[leaf].state;
-  for (Action a : trace.rollout) {
-    moves += fmt::format("{} {}, ", mark(game.current_player(s)), a);
+  for (Action a : t.trace.rollout) {
+    if (!moves.empty()) moves += ", ";
+    moves += fmt::format("{} {}", mark(game.current_player(s)), a);
     s = game.apply(s, a);
   }
-  const int w = game.winner(s);
-  const std::string result = w == 0 ? "a draw" : fmt::format("{} wins", w == 1 ? 'X' : 'O');
-  if (moves.size() >= 2) moves.resize(moves.size() - 2);
+  const std::string result =
+      t.winner == 0 ? "a draw" : fmt::format("{} wins", t.winner == 1 ? 'X' : 'O');
   out.line(fmt::format("  3. Simulation: random moves from there to the end: {} -> {}.",
-                       trace.rollout.empty() ? std::string("(the game is over)") : moves, result));
-  out.print(boards_side_by_side(
+                       t.trace.rollout.empty() ? std::string("(the game is over)") : moves,
+                       result));
+  out.print(rl::planning::boards_side_by_side(
       {"the new node\n" + game.render(tree[leaf].state, board_style(out, tree[leaf].action)),
-       "end of the rollout\n" + game.render(s, board_style(out))},
+       "end of the rollout\n" + game.render(t.rollout_end, board_style(out))},
       6));
   out.line(
       "  4. Backup: every edge on the path adds 1 to N and the result to W, seen from the player");
@@ -165,7 +156,7 @@ void trace_one_iteration(rl::cli::Output& out, const Settings& settings) {
   backup.row_label_header = "edge";
   backup.columns = {"made by", "N before", "N after", "W before", "W after", "Q after"};
   backup.precision = {0, 0, 0, 1, 1, 3};
-  for (const MctsTrace::Backup& b : trace.backup) {
+  for (const MctsTrace::Backup& b : t.trace.backup) {
     if (b.node == 0) continue;  // the root is no edge
     const int n_after = b.visits_before + 1;
     const double w_after = b.value_sum_before + b.delta;
@@ -175,67 +166,50 @@ void trace_one_iteration(rl::cli::Output& out, const Settings& settings) {
   }
   out.line();
   out.table(backup);
-  out.line(fmt::format("  And the root's visit count goes from {} to {}.", warmup, warmup + 1));
+  out.line(fmt::format("  And the root's visit count goes from {} to {}.", t.warmup, t.warmup + 1));
 }
 
-std::map<Action, double> exact_values(const TicTacToe& game, const TicTacToe::State& s) {
-  std::map<Action, double> values;
-  for (const rl::planning::ActionValue& av : rl::planning::minimax(game, s).root_values) {
-    values[av.action] = av.value;
-  }
-  return values;
-}
-
-void children_tables(rl::cli::Output& out, const Settings& settings) {
+void print_children(rl::cli::Output& out, const Settings& settings) {
   const TicTacToe game;
-  const TicTacToe::State root = lesson_position(game);
-  const std::map<Action, double> exact = exact_values(game, root);
+  rl::lessons::ChildrenSettings children{.c = settings.c, .seed = out.seed()};
+  if (out.quick()) children.budgets.pop_back();
+  const rl::lessons::ChildrenFigure figure = rl::lessons::children_figure(children);
   out.heading("The root's children as the iterations grow",
               "Same position; visits concentrate on the edges 1 3 5 7, the moves that draw");
-  Mcts<TicTacToe> mcts(game, {.uct_c = settings.c});
-  mcts.set_root(root);
-  rl::Rng rng = rl::make_rng(out.seed(), 2);
-  std::vector<int> budgets = {10, 100, 1000, 10000};
-  if (out.quick()) budgets.pop_back();
-  int done = 0;
-  for (int budget : budgets) {
-    for (; done < budget; ++done) mcts.iterate(rng);
+  for (const rl::lessons::ChildrenSnapshot& snapshot : figure.snapshots) {
     rl::text::Table table;
-    table.title =
-        fmt::format("After N = {} iterations (best move: {})", budget, mcts.best_action());
+    table.title = fmt::format("After N = {} iterations (best move: {})", snapshot.iterations,
+                              snapshot.best_action);
     table.row_label_header = "O plays";
     table.columns = {"N", "W", "Q", "UCT", "prior", "minimax value"};
     table.precision = {0, 1, 3, 3, 3, 0};
-    std::vector<MctsChildStats> children = mcts.root_children();
-    std::sort(children.begin(), children.end(),
-              [](const MctsChildStats& a, const MctsChildStats& b) { return a.action < b.action; });
-    for (const MctsChildStats& c : children) {
-      table.add_row(std::to_string(c.action), {static_cast<double>(c.visits), c.value_sum, c.q,
-                                               score_text(c.score), c.prior, exact.at(c.action)});
+    for (const MctsChildStats& c : snapshot.children) {
+      table.add_row(std::to_string(c.action),
+                    {static_cast<double>(c.visits), c.value_sum, c.q, score_text(c.score), c.prior,
+                     figure.minimax.at(c.action)});
     }
     out.table(table);
   }
   out.heading("The tree", fmt::format("After {} iterations, to depth {}; the 3 most visited "
                                       "children of each node",
-                                      done, settings.tree_depth));
-  out.print(rl::planning::render_tree(game, mcts.tree(),
+                                      children.budgets.back(), settings.tree_depth));
+  out.print(rl::planning::render_tree(game, figure.tree,
                                       {.depth = settings.tree_depth,
                                        .max_children = 3,
                                        .unicode = out.style().unicode,
                                        .show_prior = false}));
 }
 
-void convergence(rl::cli::Output& out, const Settings& settings) {
-  const TicTacToe game;
-  const TicTacToe::State root = lesson_position(game);
-  const std::map<Action, double> exact = exact_values(game, root);
-  const int seeds = out.quick() ? 4 : settings.seeds;
+void print_convergence(rl::cli::Output& out, const Settings& settings) {
+  rl::lessons::ConvergenceSettings convergence{
+      .c = settings.c, .seeds = out.quick() ? 4 : settings.seeds, .seed = out.seed()};
+  if (out.quick()) convergence.budgets = {10, 30, 100, 300, 1000};
+  const rl::lessons::ConvergenceFigure figure = rl::lessons::convergence_figure(convergence);
+  const int seeds = convergence.seeds;
   out.heading("Convergence to the minimax answer",
               fmt::format("{} independent searches per budget; a move is right when its minimax "
                           "value is 0 (an edge)",
                           seeds));
-  std::vector<int> budgets = {10, 30, 100, 300, 1000, 3000, 10000};
-  if (out.quick()) budgets = {10, 30, 100, 300, 1000};
   rl::text::Table table;
   table.title = "Move choice against the budget";
   table.row_label_header = "iterations";
@@ -243,20 +217,10 @@ void convergence(rl::cli::Output& out, const Settings& settings) {
   table.precision = {1, 3, 0};
   std::vector<double> xs;
   std::vector<double> right;
-  for (int budget : budgets) {
-    int ok = 0;
-    double q = 0.0;
-    for (int k = 0; k < seeds; ++k) {
-      Mcts<TicTacToe> mcts(game, {.uct_c = settings.c, .iterations = budget});
-      mcts.set_root(root);
-      rl::Rng rng = rl::make_rng(out.seed(), static_cast<std::uint64_t>(1000 * budget + k));
-      const rl::planning::MctsResult r = mcts.search(rng);
-      ok += exact.at(r.best_action) == 0.0 ? 1 : 0;
-      q += r.value / seeds;
-    }
-    xs.push_back(budget);
-    right.push_back(100.0 * ok / seeds);
-    table.add_row(std::to_string(budget), {100.0 * ok / seeds, q, 0.0});
+  for (const rl::lessons::ConvergenceRow& row : figure.rows) {
+    xs.push_back(row.iterations);
+    right.push_back(100.0 * row.right / seeds);
+    table.add_row(std::to_string(row.iterations), {right.back(), row.mean_q, 0.0});
   }
   out.table(table);
   out.chart({{.name = "right move %", .y = right, .x = xs}},
@@ -273,44 +237,22 @@ void convergence(rl::cli::Output& out, const Settings& settings) {
   out.line("  rollouts of every visit, the early exploratory ones included.");
 }
 
-// Priors from a tiny "policy": each cell in proportion to the lines through it (corners 3,
-// edges 2, centre 4); the value comes from one random rollout, as in AlphaGo's mix.
-class LinePriors {
- public:
-  double evaluate(const TicTacToe& game, const TicTacToe::State& s, std::span<const Action> legal,
-                  std::span<double> priors, rl::Rng& rng) {
-    static constexpr double kLines[9] = {3, 2, 3, 2, 4, 2, 3, 2, 3};
-    double total = 0.0;
-    for (Action a : legal) total += kLines[a];
-    for (std::size_t k = 0; k < priors.size(); ++k) priors[k] = kLines[legal[k]] / total;
-    return rollout_.evaluate(game, s, legal, {}, rng);
-  }
-
- private:
-  rl::planning::RolloutEvaluator<> rollout_;
-};
-
-void puct(rl::cli::Output& out) {
-  using namespace rl::planning;
-  const TicTacToe game;
+void print_puct(rl::cli::Output& out) {
   out.heading("AlphaZero's selection: PUCT with priors",
               "Every leaf is scored by an evaluator that also gives prior probabilities P(s,a)");
   out.formula(fmt::format("PUCT(s,a) = Q(s,a) + C(s) {0} P(s,a) {0} sqrt(N(s)) / (1 + N(s,a))",
                           out.glyph("·", "*")));
   out.formula("C(s) = log((1 + N(s) + c_base) / c_base) + c_init,   c_base = 19652, c_init = 1.25");
   const int iterations = out.quick() ? 300 : 2000;
-  Mcts<TicTacToe, LinePriors> mcts(game,
-                                   {.selection = MctsSelection::Puct, .iterations = iterations});
-  mcts.set_root(game.initial_state());
-  rl::Rng rng = rl::make_rng(out.seed(), 3);
-  const MctsResult r = mcts.search(rng);
+  const rl::lessons::PuctFigure figure =
+      rl::lessons::puct_figure({.iterations = iterations, .seed = out.seed()});
   rl::text::Table table;
   table.title = fmt::format("Empty board after {} PUCT iterations (C(s) = {:.4f})", iterations,
-                            puct_exploration_rate(r.root_visits, 19652.0, 1.25));
+                            figure.exploration_rate);
   table.row_label_header = "X plays";
   table.columns = {"prior P", "N", "Q", "PUCT"};
   table.precision = {3, 0, 3, 3};
-  for (const MctsChildStats& c : r.children) {
+  for (const MctsChildStats& c : figure.result.children) {
     table.add_row(std::to_string(c.action), {c.prior, static_cast<double>(c.visits), c.q, c.score});
   }
   out.table(table);
@@ -318,60 +260,30 @@ void puct(rl::cli::Output& out) {
   out.line("  looked at, and N(s,a) in the denominator hands the visits on as Q takes over.");
 }
 
-struct GridPlan {
-  std::string picture;
-  int optimal = 0;
-  int states = 0;
-  int steps_from_start = 0;
-};
-
-// Plans the first action in every state with MCTS; counts those on a shortest path.
-// c is in the units of the returns.
-GridPlan plan_grid(rl::cli::Output& out, const rl::mdp::FiniteMdp& mdp, double gamma, double c,
-                   int iterations, const std::string& title, std::uint64_t stream) {
-  using namespace rl::planning;
-  EnvironmentMcts<FiniteMdpSimulator> mcts(
-      {.gamma = gamma, .uct_c = c, .iterations = iterations, .max_depth = 60});
-  rl::Rng rng = rl::make_rng(out.seed(), stream);
-  const std::vector<int> dist = rl::mdp::steps_to_terminal(mdp);
-  GridPlan plan;
-  std::vector<std::vector<Action>> chosen(static_cast<std::size_t>(mdp.num_states()));
-  for (rl::State s = 0; s < mdp.num_states(); ++s) {
-    if (mdp.is_terminal(s)) continue;
-    const Action a = mcts.search(FiniteMdpSimulator(mdp, s), s, rng).best_action;
-    chosen[static_cast<std::size_t>(s)] = {a};
-    ++plan.states;
-    const auto next = static_cast<std::size_t>(mdp.outcomes(s, a)[0].next);
-    if (dist[next] + 1 == dist[static_cast<std::size_t>(s)]) ++plan.optimal;
+std::string plan_picture(rl::cli::Output& out, const rl::mdp::FiniteMdp& mdp,
+                         const rl::lessons::GridPlan& plan, const std::string& title) {
+  std::vector<std::vector<Action>> chosen(plan.first_action.size());
+  for (std::size_t s = 0; s < chosen.size(); ++s) {
+    if (plan.first_action[s] >= 0) chosen[s] = {plan.first_action[s]};
   }
   const std::vector<std::uint16_t> arrows = rl::cli::arrows_on_grid(mdp, chosen);
-  plan.picture = out.policy_grid_block(rl::cli::grid_shape(mdp), arrows, title,
-                                       rl::cli::policy_cells(mdp, arrows));
-  // Acting: plan, take the action, plan again from where it leads.
-  rl::State s = 0;
-  for (rl::State t = 0; t < mdp.num_states(); ++t) {
-    if (mdp.start_distribution()[t] > 0) s = t;
-  }
-  FiniteMdpSimulator world(mdp, s);
-  while (!mdp.is_terminal(s) && plan.steps_from_start < 200) {
-    s = world.step(mcts.search(FiniteMdpSimulator(mdp, s), s, rng).best_action, rng).next;
-    ++plan.steps_from_start;
-  }
-  return plan;
+  return out.policy_grid_block(rl::cli::grid_shape(mdp), arrows, title,
+                               rl::cli::policy_cells(mdp, arrows));
 }
 
-void gridworld(rl::cli::Output& out) {
+void print_gridworld(rl::cli::Output& out) {
   const int iterations = out.quick() ? 200 : 1000;
+  const rl::lessons::GridworldFigure figure = rl::lessons::gridworld_figure(iterations, out.seed());
+  const rl::lessons::GridPlan& a = figure.small;
+  const rl::lessons::GridPlan& b = figure.maze;
   out.heading("MCTS with a simulator: planning in gridworlds",
               fmt::format("One agent; in every state {} iterations on a copy of the model, random "
                           "rollouts of up to 60 steps",
                           iterations));
-  const rl::mdp::FiniteMdp small = rl::mdp::small_gridworld_4_1();
-  const rl::mdp::FiniteMdp maze = rl::mdp::dyna_maze();
-  const GridPlan a = plan_grid(out, small, 1.0, 10.0, iterations, "S&B Ex. 4.1: -1 a step", 4);
-  const GridPlan b =
-      plan_grid(out, maze, 0.95, 0.5, iterations, "Dyna maze (S&B Ex. 8.1): +1 at G", 5);
-  out.print(rl::planning::boards_side_by_side({a.picture, b.picture}, 4));
+  out.print(rl::planning::boards_side_by_side(
+      {plan_picture(out, rl::mdp::small_gridworld_4_1(), a, "S&B Ex. 4.1: -1 a step"),
+       plan_picture(out, rl::mdp::dyna_maze(), b, "Dyna maze (S&B Ex. 8.1): +1 at G")},
+      4));
   rl::text::Table plans;  // one row per planned grid, for the CSV
   plans.title = "MCTS with a simulator: each gridworld";
   plans.row_label_header = "gridworld";
@@ -400,8 +312,7 @@ void gridworld(rl::cli::Output& out) {
   out.line("  would fix them.");
 }
 
-void tournaments(rl::cli::Output& out, const Settings& settings) {
-  using namespace rl::planning;
+void print_tournaments(rl::cli::Output& out, const Settings& settings) {
   const int games = out.quick() ? 2 : settings.games;
   out.heading("Tournaments",
               fmt::format("{} games per pairing, the first move alternating; results "
@@ -412,37 +323,20 @@ void tournaments(rl::cli::Output& out, const Settings& settings) {
   table.row_label_header = "game";
   table.columns = {"player A", "player B", "A wins", "draws", "A losses", "A score %"};
   table.precision = {0, 0, 0, 0, 0, 1};
-  auto add = [&](const std::string& game_name, const MatchResult& m) {
-    table.add_row(game_name,
-                  {m.a_name, m.b_name, static_cast<double>(m.wins), static_cast<double>(m.draws),
-                   static_cast<double>(m.losses), 100.0 * m.score()});
+  auto add = [&](const std::string& game_name, const std::vector<rl::planning::MatchResult>& ms) {
+    for (const rl::planning::MatchResult& m : ms) {
+      table.add_row(game_name,
+                    {m.a_name, m.b_name, static_cast<double>(m.wins), static_cast<double>(m.draws),
+                     static_cast<double>(m.losses), 100.0 * m.score()});
+    }
   };
-  const std::uint64_t seed = rl::derive_seed(out.seed(), 5);
-  {
-    const TicTacToe game;
-    MctsBot<TicTacToe> mcts1000(game, {.uct_c = settings.c, .iterations = 1000});
-    MctsBot<TicTacToe> mcts100(game, {.uct_c = settings.c, .iterations = 100});
-    AlphaBetaBot<TicTacToe> perfect(game, {.tt_log2_size = 16});
-    RandomBot<TicTacToe> random(game);
-    add("tic-tac-toe", play_match<TicTacToe>(game, mcts1000, random, games, seed));
-    add("tic-tac-toe", play_match<TicTacToe>(game, mcts100, random, games, seed + 1));
-    add("tic-tac-toe", play_match<TicTacToe>(game, mcts1000, perfect, games, seed + 2));
-    add("tic-tac-toe", play_match<TicTacToe>(game, mcts100, mcts1000, games, seed + 3));
-    add("tic-tac-toe", play_match<TicTacToe>(game, perfect, random, games, seed + 4));
-  }
-  {
-    const ConnectFour game;
-    const int c4_games = std::max(2, games / 2);
-    MctsBot<ConnectFour> mcts(game, {.iterations = out.quick() ? 300 : 2000});
-    MctsBot<ConnectFour> mcts_small(game, {.iterations = out.quick() ? 30 : 200});
-    AlphaBetaBot<ConnectFour, HeuristicEvaluation<ConnectFour>> ab(
-        game, {.depth = 4, .tt_log2_size = 16}, HeuristicEvaluation<ConnectFour>{&game});
-    RandomBot<ConnectFour> random(game);
-    add("connect four", play_match<ConnectFour>(game, mcts, random, c4_games, seed + 5));
-    add("connect four", play_match<ConnectFour>(game, mcts, ab, c4_games, seed + 6));
-    add("connect four", play_match<ConnectFour>(game, mcts_small, mcts, c4_games, seed + 7));
-    add("connect four", play_match<ConnectFour>(game, ab, random, c4_games, seed + 8));
-  }
+  add("tic-tac-toe",
+      rl::lessons::tic_tac_toe_tournament({.c = settings.c, .games = games, .seed = out.seed()}));
+  add("connect four",
+      rl::lessons::connect_four_tournament({.games = std::max(2, games / 2),
+                                            .strong_iterations = out.quick() ? 300 : 2000,
+                                            .weak_iterations = out.quick() ? 30 : 200,
+                                            .seed = out.seed()}));
   out.table(table);
   out.line("  alpha-beta d=4 on Connect Four scores its leaves with a window-counting heuristic.");
 }
@@ -508,17 +402,17 @@ int run_mcts(int argc, char** argv) {
   rl::cli::Output& out = app.out();
   if (settings.play) return run_play(settings, out);
 
-  trace_one_iteration(out, settings);
+  print_trace(out, settings);
   out.pause("one iteration");
-  children_tables(out, settings);
+  print_children(out, settings);
   out.pause("children");
-  convergence(out, settings);
+  print_convergence(out, settings);
   out.pause("convergence");
-  puct(out);
+  print_puct(out);
   out.pause("PUCT");
-  gridworld(out);
+  print_gridworld(out);
   out.pause("gridworld");
-  tournaments(out, settings);
+  print_tournaments(out, settings);
   out.notice(
       "MCTS never enumerates the tree: the UCT rule spends iterations on the moves that look "
       "best while still sampling the others (the sqrt(ln N / n) term), so it is the visit counts, "
@@ -534,7 +428,7 @@ int run_mcts(int argc, char** argv) {
 void preview_mcts(rl::cli::Output& out) {
   using namespace rl::planning;
   const TicTacToe game;
-  const TicTacToe::State root = lesson_position(game);
+  const TicTacToe::State root = rl::lessons::mcts_lesson_position();
   Mcts<TicTacToe> mcts(game, {});
   mcts.set_root(root);
   rl::Rng rng = rl::make_rng(out.seed(), 2);
@@ -554,3 +448,193 @@ const rl::cli::Registrar registrar{{.name = "lesson-mcts",
                                     .preview = preview_mcts}};
 
 }  // namespace
+
+namespace rl::lessons {
+
+namespace {
+
+// Priors from a tiny "policy": each cell in proportion to the lines through it (corners 3,
+// edges 2, centre 4); the value comes from one random rollout, as in AlphaGo's mix.
+class LinePriors {
+ public:
+  double evaluate(const TicTacToe& game, const TicTacToe::State& s, std::span<const Action> legal,
+                  std::span<double> priors, rl::Rng& rng) {
+    static constexpr double kLines[9] = {3, 2, 3, 2, 4, 2, 3, 2, 3};
+    double total = 0.0;
+    for (Action a : legal) total += kLines[a];
+    for (std::size_t k = 0; k < priors.size(); ++k) priors[k] = kLines[legal[k]] / total;
+    return rollout_.evaluate(game, s, legal, {}, rng);
+  }
+
+ private:
+  rl::planning::RolloutEvaluator<> rollout_;
+};
+
+}  // namespace
+
+TicTacToe::State mcts_lesson_position() {
+  return planning::play_sequence(TicTacToe{}, {0, 4, 8});
+}
+
+std::map<Action, double> minimax_move_values(const TicTacToe::State& state) {
+  std::map<Action, double> values;
+  for (const planning::ActionValue& av : planning::minimax(TicTacToe{}, state).root_values) {
+    values[av.action] = av.value;
+  }
+  return values;
+}
+
+TracedIteration traced_iteration(const TraceSettings& settings) {
+  const TicTacToe game;
+  TracedIteration t;
+  t.root = mcts_lesson_position();
+  t.warmup = settings.warmup;
+  planning::RolloutEvaluator<> evaluator;
+  evaluator.set_recording(true);
+  Mcts<TicTacToe> mcts(game, {.uct_c = settings.c}, evaluator);
+  mcts.set_root(t.root);
+  Rng rng = make_rng(settings.seed, 1);
+  for (int i = 0; i < settings.warmup; ++i) mcts.iterate(rng);
+  mcts.iterate(rng, &t.trace);
+  t.tree = mcts.tree();
+  t.rollout_end = t.tree[t.trace.leaf].state;
+  for (Action a : t.trace.rollout) t.rollout_end = game.apply(t.rollout_end, a);
+  t.winner = game.winner(t.rollout_end);
+  return t;
+}
+
+ChildrenFigure children_figure(const ChildrenSettings& settings) {
+  const TicTacToe game;
+  ChildrenFigure figure;
+  figure.minimax = minimax_move_values(settings.root);
+  Mcts<TicTacToe> mcts(game, {.uct_c = settings.c});
+  mcts.set_root(settings.root);
+  Rng rng = make_rng(settings.seed, 2);
+  int done = 0;
+  for (int budget : settings.budgets) {
+    for (; done < budget; ++done) mcts.iterate(rng);
+    ChildrenSnapshot snapshot{
+        .iterations = budget, .best_action = mcts.best_action(), .children = mcts.root_children()};
+    std::sort(snapshot.children.begin(), snapshot.children.end(),
+              [](const MctsChildStats& a, const MctsChildStats& b) { return a.action < b.action; });
+    figure.snapshots.push_back(std::move(snapshot));
+  }
+  figure.tree = mcts.tree();
+  return figure;
+}
+
+ConvergenceFigure convergence_figure(const ConvergenceSettings& settings) {
+  const TicTacToe game;
+  ConvergenceFigure figure;
+  figure.minimax = minimax_move_values(settings.root);
+  double best = -std::numeric_limits<double>::infinity();
+  for (const auto& [action, value] : figure.minimax) best = std::max(best, value);
+  for (int budget : settings.budgets) {
+    ConvergenceRow row;
+    row.iterations = budget;
+    for (int k = 0; k < settings.seeds; ++k) {
+      Mcts<TicTacToe> mcts(game, {.uct_c = settings.c, .iterations = budget});
+      mcts.set_root(settings.root);
+      Rng rng = make_rng(settings.seed, static_cast<std::uint64_t>(1000 * budget + k));
+      const planning::MctsResult r = mcts.search(rng);
+      row.choices.push_back(r.best_action);
+      row.right += figure.minimax.at(r.best_action) == best ? 1 : 0;
+      row.mean_q += r.value / settings.seeds;
+    }
+    figure.rows.push_back(std::move(row));
+  }
+  return figure;
+}
+
+PuctFigure puct_figure(const PuctSettings& settings) {
+  const TicTacToe game;
+  Mcts<TicTacToe, LinePriors> mcts(
+      game, {.selection = planning::MctsSelection::Puct, .iterations = settings.iterations});
+  mcts.set_root(settings.root);
+  Rng rng = make_rng(settings.seed, 3);
+  PuctFigure figure;
+  figure.result = mcts.search(rng);
+  figure.exploration_rate = planning::puct_exploration_rate(
+      figure.result.root_visits, mcts.options().c_base, mcts.options().c_init);
+  return figure;
+}
+
+GridPlan plan_grid(const mdp::FiniteMdp& mdp, const GridPlanSettings& settings) {
+  using planning::FiniteMdpSimulator;
+  planning::EnvironmentMcts<FiniteMdpSimulator> mcts({.gamma = settings.gamma,
+                                                      .uct_c = settings.c,
+                                                      .iterations = settings.iterations,
+                                                      .max_depth = settings.max_depth});
+  Rng rng = make_rng(settings.seed, settings.stream);
+  const std::vector<int> dist = mdp::steps_to_terminal(mdp);
+  GridPlan plan;
+  plan.first_action.assign(static_cast<std::size_t>(mdp.num_states()), -1);
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    if (mdp.is_terminal(s)) continue;
+    const Action a = mcts.search(FiniteMdpSimulator(mdp, s), s, rng).best_action;
+    plan.first_action[static_cast<std::size_t>(s)] = a;
+    ++plan.states;
+    const auto next = static_cast<std::size_t>(mdp.outcomes(s, a)[0].next);
+    if (dist[next] + 1 == dist[static_cast<std::size_t>(s)]) ++plan.optimal;
+  }
+  // Acting: plan, take the action, plan again from where it leads.
+  for (State t = 0; t < mdp.num_states(); ++t) {
+    if (mdp.start_distribution()[t] > 0) plan.start = t;
+  }
+  State s = plan.start;
+  FiniteMdpSimulator world(mdp, s);
+  while (!mdp.is_terminal(s) && plan.steps_from_start < 200) {
+    s = world.step(mcts.search(FiniteMdpSimulator(mdp, s), s, rng).best_action, rng).next;
+    ++plan.steps_from_start;
+  }
+  return plan;
+}
+
+GridworldFigure gridworld_figure(int iterations, std::uint64_t seed) {
+  GridworldFigure figure;
+  figure.iterations = iterations;
+  figure.small =
+      plan_grid(mdp::small_gridworld_4_1(),
+                {.gamma = 1.0, .c = 10.0, .iterations = iterations, .seed = seed, .stream = 4});
+  figure.maze =
+      plan_grid(mdp::dyna_maze(),
+                {.gamma = 0.95, .c = 0.5, .iterations = iterations, .seed = seed, .stream = 5});
+  return figure;
+}
+
+std::vector<planning::MatchResult> tic_tac_toe_tournament(
+    const TicTacToeTournamentSettings& settings) {
+  using namespace rl::planning;
+  const TicTacToe game;
+  const std::uint64_t seed = derive_seed(settings.seed, 5);
+  const int games = settings.games;
+  MctsBot<TicTacToe> strong(game, {.uct_c = settings.c, .iterations = settings.strong_iterations});
+  MctsBot<TicTacToe> weak(game, {.uct_c = settings.c, .iterations = settings.weak_iterations});
+  AlphaBetaBot<TicTacToe> perfect(game, {.tt_log2_size = 16});
+  RandomBot<TicTacToe> random(game);
+  return {play_match<TicTacToe>(game, strong, random, games, seed),
+          play_match<TicTacToe>(game, weak, random, games, seed + 1),
+          play_match<TicTacToe>(game, strong, perfect, games, seed + 2),
+          play_match<TicTacToe>(game, weak, strong, games, seed + 3),
+          play_match<TicTacToe>(game, perfect, random, games, seed + 4)};
+}
+
+std::vector<planning::MatchResult> connect_four_tournament(
+    const ConnectFourTournamentSettings& settings) {
+  using namespace rl::planning;
+  const ConnectFour game;
+  const std::uint64_t seed = derive_seed(settings.seed, 5) + 5;
+  const int games = settings.games;
+  MctsBot<ConnectFour> strong(game, {.iterations = settings.strong_iterations});
+  MctsBot<ConnectFour> weak(game, {.iterations = settings.weak_iterations});
+  AlphaBetaBot<ConnectFour, HeuristicEvaluation<ConnectFour>> ab(
+      game, {.depth = settings.alpha_beta_depth, .tt_log2_size = 16},
+      HeuristicEvaluation<ConnectFour>{&game});
+  RandomBot<ConnectFour> random(game);
+  return {play_match<ConnectFour>(game, strong, random, games, seed),
+          play_match<ConnectFour>(game, strong, ab, games, seed + 1),
+          play_match<ConnectFour>(game, weak, strong, games, seed + 2),
+          play_match<ConnectFour>(game, ab, random, games, seed + 3)};
+}
+
+}  // namespace rl::lessons
