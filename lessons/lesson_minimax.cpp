@@ -81,6 +81,43 @@ rl::lessons::GameTreeSize count_game_tree(const G& game, const std::string& name
 
 namespace rl::lessons {
 
+using planning::ActionValue;
+using planning::SearchResult;
+using planning::TicTacToe;
+
+TicTacToeSolution solve_tic_tac_toe(const TicTacToeSettings& settings) {
+  using namespace rl::planning;
+  const TicTacToe game;
+  const TicTacToe::State root = game.initial_state();
+  TicTacToeSolution solution;
+  // Minimax visits the whole tree and values every root move on the way.
+  const SearchResult full = timed([&] { return minimax(game, root); });
+  solution.first_moves = full.root_values;
+  solution.replies = minimax(game, play_sequence(game, solution.weak_opening)).root_values;
+  solution.searches.push_back({"minimax", full});
+  solution.searches.push_back({"negamax", timed([&] { return negamax(game, root); })});
+  for (const AlphaBetaVariant& variant : settings.alpha_beta) {
+    AlphaBeta<TicTacToe> search(game, variant.options);
+    SolvedBy solved{variant.name, timed([&] { return search.search(root); })};
+    if (search.table() != nullptr)
+      solved.tt_entries = static_cast<long long>(search.table()->used());
+    solution.searches.push_back(std::move(solved));
+  }
+  return solution;
+}
+
+std::vector<PvMove> principal_variation_boards(const std::vector<Action>& line) {
+  const TicTacToe game;
+  std::vector<PvMove> moves;
+  TicTacToe::State s = game.initial_state();
+  for (const Action a : line) {
+    const int player = game.current_player(s);
+    s = game.apply(s, a);
+    moves.push_back({player, a, s});
+  }
+  return moves;
+}
+
 GameTreeSize tic_tac_toe_tree_size() {
   const rl::planning::TicTacToe game;
   return count_game_tree(game, "tic-tac-toe", game.max_game_length());
@@ -91,6 +128,62 @@ GameTreeSize connect_four_tree_size(int max_ply) {
   return count_game_tree(game, "Connect Four 7x6", max_ply);
 }
 
+ComplexityLadder complexity_ladder(const GameTreeSize& tic_tac_toe) {
+  const long long positions = tic_tac_toe.total_positions;
+  const long long games = tic_tac_toe.total_games;
+  const double tree = std::log10(static_cast<double>(games));
+  ComplexityLadder ladder;
+  ladder.games = {
+      {"tic-tac-toe", std::log10(static_cast<double>(positions)), tree,
+       fmt::format("{} positions, {} games, counted", positions, games)},
+      {"Connect Four 7x6", 12.6, 21.0, "Tromp (4.5e12 positions); Allis 1994"},
+      {"chess", 43.0, 123.0, "the lecture"},
+      {"Go 19x19", 172.0, 360.0, "the lecture: 3^361, 250^150"},
+  };
+  ladder.bars = {
+      {"tic-tac-toe", tree},    {"seconds in a century", 9},   {"age of universe (s)", 17},
+      {"Connect Four 7x6", 21}, {"atoms in the universe", 80}, {"chess", 123},
+      {"Go 19x19", 360}};
+  return ladder;
+}
+
+DepthLimitedSearch depth_limited_search(const DepthLimitedSettings& settings) {
+  using namespace rl::planning;
+  const TicTacToe game;
+  DepthLimitedSearch search;
+  search.position = play_sequence(game, settings.opening);
+  search.exact = minimax(game, search.position);
+  const int plies_left = game.max_game_length() - static_cast<int>(settings.opening.size());
+  for (int d = 1; d <= std::min(settings.max_depth, plies_left); ++d) {
+    rl::Rng rng = rl::make_rng(settings.seed, static_cast<std::uint64_t>(d));
+    DepthLimitedRow row{
+        .depth = d,
+        .result = minimax(game, search.position, {.depth = d},
+                          RolloutEvaluation<TicTacToe>(game, settings.rollouts, rng))};
+    for (const ActionValue& av : search.exact.root_values) {
+      if (av.action == row.result.best_action) row.exact_value_of_choice = av.value;
+    }
+    row.rollouts = row.result.stats.leaves * settings.rollouts;
+    search.depths.push_back(std::move(row));
+  }
+  return search;
+}
+
+ConnectFourSolution solve_connect_four(const ConnectFourSettings& settings) {
+  using namespace rl::planning;
+  ConnectFourSolution solution;
+  for (const auto& [rows, cols] : settings.boards) {
+    const ConnectFour game({.rows = rows, .cols = cols});
+    solution.boards.push_back(
+        {rows, cols,
+         timed([&] { return alpha_beta(game, game.initial_state(), {.tt_log2_size = 20}); })});
+  }
+  const ConnectFour small(
+      {.rows = settings.first_moves_board.first, .cols = settings.first_moves_board.second});
+  solution.first_moves = move_values(small, small.initial_state(), {.tt_log2_size = 18});
+  return solution;
+}
+
 }  // namespace rl::lessons
 
 namespace {
@@ -98,8 +191,10 @@ namespace {
 using rl::Action;
 using rl::planning::ActionValue;
 using rl::planning::AlphaBetaOptions;
+using rl::planning::boards_side_by_side;
 using rl::planning::BoardStyle;
 using rl::planning::ConnectFour;
+using rl::planning::play_sequence;
 using rl::planning::SearchResult;
 using rl::planning::TicTacToe;
 
@@ -162,8 +257,7 @@ std::map<Action, std::string> value_text(const std::vector<ActionValue>& values)
   return text;
 }
 
-void solve_tic_tac_toe(rl::cli::Output& out) {
-  using namespace rl::planning;
+void print_tic_tac_toe(rl::cli::Output& out, const rl::lessons::TicTacToeSolution& solution) {
   const TicTacToe game;
   out.heading("Minimax on tic-tac-toe (the lectures' game tree)",
               "X is MAX and moves first, O is MIN; a finished game is worth +1 (X wins), "
@@ -173,45 +267,27 @@ void solve_tic_tac_toe(rl::cli::Output& out) {
       fmt::format("V(s) = result(s) at the end;  max_a V(s{0}a) when X moves;  "
                   "min_a V(s{0}a) when O moves",
                   dot));
-  const SearchResult full = timed([&] { return minimax(game, game.initial_state()); });
+  const SearchResult& full = solution.searches.front().result;
   out.line(fmt::format("  Value of the empty board: {}: with best play on both sides it is a {}.",
                        signed_value(full.value), full.value == 0 ? "draw" : "win"));
   out.line();
-  // The first moves, and the replies to a weak second move (O takes an edge next to X's corner).
-  const TicTacToe::State after = play_sequence(game, {0, 1});
-  const std::vector<ActionValue> replies = minimax(game, after).root_values;
+  const bool unicode = out.style().unicode;
   out.print(boards_side_by_side(
-      {"X's first moves, their values:\n\n" + value_board(game, game.initial_state(),
-                                                          value_text(full.root_values),
-                                                          out.style().unicode),
-       "After X 0, O 1, X's moves:\n\n" +
-           value_board(game, after, value_text(replies), out.style().unicode)},
+      {"X's first moves, their values:\n\n" +
+           value_board(game, game.initial_state(), value_text(solution.first_moves), unicode),
+       fmt::format("After X {}, O {}, X's moves:\n\n", solution.weak_opening[0],
+                   solution.weak_opening[1]) +
+           value_board(game, play_sequence(game, solution.weak_opening),
+                       value_text(solution.replies), unicode)},
       6));
   out.line();
 
-  struct Variant {
-    std::string name;
-    SearchResult result;
-  };
-  const auto root = game.initial_state();
-  std::vector<Variant> variants;
-  variants.push_back({"minimax", full});
-  variants.push_back({"negamax", timed([&] { return negamax(game, root); })});
-  auto ab = [&](AlphaBetaOptions o) {
-    o.tt_log2_size = 14;
-    return timed([&] { return alpha_beta(game, root, o); });
-  };
-  variants.push_back({"alpha-beta", ab({.transposition_table = false, .move_ordering = false})});
-  variants.push_back({"alpha-beta + ordering", ab({.transposition_table = false})});
-  variants.push_back({"alpha-beta + TT", ab({.move_ordering = false})});
-  variants.push_back({"alpha-beta + TT + ordering", ab({})});
-  variants.push_back({"... + iterative deepening", ab({.iterative_deepening = true})});
   rl::text::Table table;
   table.title = "Nodes visited to solve tic-tac-toe from the empty board";
   table.row_label_header = "search";
   table.columns = {"value", "nodes", "% of minimax", "cut-offs", "TT hits", "ms"};
   table.precision = {0, 0, 2, 0, 0, 3};
-  for (const Variant& v : variants) {
+  for (const rl::lessons::SolvedBy& v : solution.searches) {
     const auto& st = v.result.stats;
     table.add_row(
         v.name,
@@ -224,16 +300,16 @@ void solve_tic_tac_toe(rl::cli::Output& out) {
       "  Minimax visits every node of the game tree (549,946); alpha-beta skips subtrees that");
   out.line("  cannot change the result, and the transposition table merges the 5,478 positions");
   out.line("  the tree reaches by different move orders.");
+}
 
+void print_principal_variation(rl::cli::Output& out, const std::vector<rl::lessons::PvMove>& pv) {
+  const TicTacToe game;
   out.heading("The principal variation", "Best play from both sides, one board per move");
-  const std::vector<Action>& pv = variants.back().result.principal_variation;
   std::vector<std::string> boards;
-  TicTacToe::State s = root;
   for (std::size_t k = 0; k < pv.size(); ++k) {
-    const int player = game.current_player(s);
-    s = game.apply(s, pv[k]);
-    boards.push_back(fmt::format("{}. {} {}\n", k + 1, player == 0 ? 'X' : 'O', pv[k]) +
-                     game.render(s, board_style(out, pv[k])));
+    boards.push_back(
+        fmt::format("{}. {} {}\n", k + 1, pv[k].player == 0 ? 'X' : 'O', pv[k].action) +
+        game.render(pv[k].after, board_style(out, pv[k].action)));
   }
   for (std::size_t at = 0; at < boards.size(); at += 5) {
     const std::vector<std::string> row(
@@ -244,29 +320,27 @@ void solve_tic_tac_toe(rl::cli::Output& out) {
   }
 }
 
-void complexity_ladder(rl::cli::Output& out, const rl::lessons::GameTreeSize& tic_tac_toe) {
+void print_complexity_ladder(rl::cli::Output& out, const rl::lessons::ComplexityLadder& ladder) {
   out.heading("How big are game trees?", "The lectures' ladder: state space and game tree, log10");
-  const long long positions = tic_tac_toe.total_positions;
-  const long long games = tic_tac_toe.total_games;
   rl::text::Table table;
   table.title = "Game-tree complexity";
   table.row_label_header = "game";
   table.columns = {"state space (log10)", "game tree (log10)", "counted / source"};
   table.precision = {1, 1};
-  table.add_row("tic-tac-toe",
-                {std::log10(static_cast<double>(positions)), std::log10(static_cast<double>(games)),
-                 fmt::format("{} positions, {} games, counted", positions, games)});
-  table.add_row("Connect Four 7x6", {12.6, 21.0, "Tromp (4.5e12 positions); Allis 1994"});
-  table.add_row("chess", {43.0, 123.0, "the lecture"});
-  table.add_row("Go 19x19", {172.0, 360.0, "the lecture: 3^361, 250^150"});
+  for (const rl::lessons::ComplexityRow& g : ladder.games) {
+    table.add_row(g.game, {g.state_space_log10, g.game_tree_log10, g.source});
+  }
   out.table(table);
   rl::text::BarChartOptions bars{.title = "log10 of the game tree, with the lecture's yardsticks",
                                  .width = 50,
                                  .precision = 0};
-  out.print(rl::text::render_bar_chart(
-      {"tic-tac-toe", "seconds in a century", "age of universe (s)", "Connect Four 7x6",
-       "atoms in the universe", "chess", "Go 19x19"},
-      {std::log10(static_cast<double>(games)), 9, 17, 21, 80, 123, 360}, bars, out.style()));
+  std::vector<std::string> labels;
+  std::vector<double> values;
+  for (const rl::lessons::Yardstick& y : ladder.bars) {
+    labels.push_back(y.label);
+    values.push_back(y.log10);
+  }
+  out.print(rl::text::render_bar_chart(labels, values, bars, out.style()));
   out.line();
   out.line(
       "  A tree walk handles tic-tac-toe in milliseconds; chess and Go need search that looks");
@@ -322,8 +396,8 @@ void print_game_tree_sizes(rl::cli::Output& out, const rl::lessons::GameTreeSize
   out.line("  when red has four stones.");
 }
 
-void depth_limited(rl::cli::Output& out, const Settings& settings) {
-  using namespace rl::planning;
+void print_depth_limited(rl::cli::Output& out, const rl::lessons::DepthLimitedSearch& search,
+                         int rollouts) {
   const TicTacToe game;
   out.heading("Fixed-depth minimax with Monte Carlo rollout leaves",
               "Search d plies, then score each leaf by the mean of R random games played from it");
@@ -331,45 +405,38 @@ void depth_limited(rl::cli::Output& out, const Settings& settings) {
       fmt::format("V_0(s) = (1/R) {} result(random playout r from s);   "
                   "V_d(s) = max / min_a V_(d-1)(s{}a)",
                   out.glyph("Σ_r", "sum_r"), out.glyph("·", ".")));
-  const TicTacToe::State s = play_sequence(game, {0, 4, 8});
   out.line("  X took two opposite corners, O is in the centre and must now take an edge: a corner");
   out.line("  loses to a fork. Which move does each depth choose, with R = " +
-           std::to_string(settings.rollouts) + " rollouts per leaf?");
-  out.print(game.render(s, board_style(out)));
-  const SearchResult exact = minimax(game, s);
-  std::map<Action, double> exact_value;
-  for (const ActionValue& av : exact.root_values) exact_value[av.action] = av.value;
+           std::to_string(rollouts) + " rollouts per leaf?");
+  out.print(game.render(search.position, board_style(out)));
   rl::text::Table table;
   table.title = "Depth-limited minimax with rollout leaves (O to move)";
   table.row_label_header = "depth";
   table.columns = {"O plays", "estimate for O", "exact value", "leaves", "rollouts", "nodes"};
   table.precision = {0, 3, 0, 0, 0, 0};
-  const int max_depth = std::min(settings.depth, 6);
-  SearchResult last;
-  for (int d = 1; d <= max_depth; ++d) {
-    rl::Rng rng = rl::make_rng(out.seed(), static_cast<std::uint64_t>(d));
-    last =
-        minimax(game, s, {.depth = d}, RolloutEvaluation<TicTacToe>(game, settings.rollouts, rng));
-    table.add_row(std::to_string(d),
-                  {std::to_string(last.best_action), last.value, exact_value[last.best_action],
-                   static_cast<double>(last.stats.leaves),
-                   static_cast<double>(last.stats.leaves * settings.rollouts),
-                   static_cast<double>(last.stats.nodes)});
+  for (const rl::lessons::DepthLimitedRow& row : search.depths) {
+    table.add_row(std::to_string(row.depth),
+                  {std::to_string(row.result.best_action), row.result.value,
+                   row.exact_value_of_choice, static_cast<double>(row.result.stats.leaves),
+                   static_cast<double>(row.rollouts), static_cast<double>(row.result.stats.nodes)});
   }
   out.table(table);
   // The estimate of every move at the deepest depth, next to the exact values.
+  const rl::lessons::DepthLimitedRow& deepest = search.depths.back();
   std::map<Action, std::string> est;
-  for (const ActionValue& av : last.root_values) est[av.action] = fmt::format("{:+.2f}", av.value);
+  for (const ActionValue& av : deepest.result.root_values) {
+    est[av.action] = fmt::format("{:+.2f}", av.value);
+  }
+  const bool unicode = out.style().unicode;
   out.print(boards_side_by_side(
-      {fmt::format("Estimates at depth {} (for O):\n\n", max_depth) +
-           value_board(game, s, est, out.style().unicode),
+      {fmt::format("Estimates at depth {} (for O):\n\n", deepest.depth) +
+           value_board(game, search.position, est, unicode),
        "Exact values (for O):\n\n" +
-           value_board(game, s, value_text(exact.root_values), out.style().unicode)},
+           value_board(game, search.position, value_text(search.exact.root_values), unicode)},
       6));
 }
 
-void connect_four(rl::cli::Output& out) {
-  using namespace rl::planning;
+void print_connect_four(rl::cli::Output& out, const rl::lessons::ConnectFourSolution& solution) {
   out.heading("Small Connect Four boards, solved",
               "Alpha-beta with a transposition table and centre-first ordering, to the end");
   rl::text::Table table;
@@ -377,16 +444,9 @@ void connect_four(rl::cli::Output& out) {
   table.row_label_header = "rows x cols";
   table.columns = {"value (first player)", "result", "nodes", "cut-offs", "TT hits", "seconds"};
   table.precision = {0, 0, 0, 0, 0, 3};
-  std::vector<std::pair<int, int>> sizes = {{4, 4}};
-  if (!out.quick()) {
-    sizes.push_back({5, 4});
-    sizes.push_back({4, 5});
-  }
-  for (const auto& [rows, cols] : sizes) {
-    const ConnectFour game({.rows = rows, .cols = cols});
-    const SearchResult r =
-        timed([&] { return alpha_beta(game, game.initial_state(), {.tt_log2_size = 20}); });
-    table.add_row(fmt::format("{} x {}", rows, cols),
+  for (const rl::lessons::SolvedBoard& b : solution.boards) {
+    const SearchResult& r = b.result;
+    table.add_row(fmt::format("{} x {}", b.rows, b.cols),
                   {r.value,
                    r.value > 0   ? "first player wins"
                    : r.value < 0 ? "second wins"
@@ -395,11 +455,8 @@ void connect_four(rl::cli::Output& out) {
                    static_cast<double>(r.stats.tt_hits), r.stats.seconds});
   }
   out.table(table);
-  const ConnectFour small({.rows = 4, .cols = 4});
-  const std::vector<ActionValue> values =
-      move_values(small, small.initial_state(), {.tt_log2_size = 18});
   std::string line = "  4 x 4, value of each first column:";
-  for (const ActionValue& av : values)
+  for (const ActionValue& av : solution.first_moves)
     line += fmt::format("  {}: {}", av.action, signed_value(av.value));
   out.line(line);
   out.line(
@@ -465,15 +522,25 @@ int run_minimax(int argc, char** argv) {
   const rl::lessons::GameTreeSize tic_tac_toe_tree = rl::lessons::tic_tac_toe_tree_size();
   const rl::lessons::GameTreeSize connect_four_tree = rl::lessons::connect_four_tree_size(7);
 
-  solve_tic_tac_toe(out);
+  const rl::lessons::TicTacToeSolution solution = rl::lessons::solve_tic_tac_toe();
+  print_tic_tac_toe(out, solution);
+  // The line of the last search (alpha-beta with the table, ordering and iterative deepening).
+  print_principal_variation(out, rl::lessons::principal_variation_boards(
+                                     solution.searches.back().result.principal_variation));
   out.pause("tic-tac-toe solved");
-  complexity_ladder(out, tic_tac_toe_tree);
+  print_complexity_ladder(out, rl::lessons::complexity_ladder(tic_tac_toe_tree));
   out.pause("complexity");
   print_game_tree_sizes(out, tic_tac_toe_tree, connect_four_tree);
   out.pause("game-tree sizes");
-  depth_limited(out, settings);
+  print_depth_limited(
+      out,
+      rl::lessons::depth_limited_search(
+          {.max_depth = settings.depth, .rollouts = settings.rollouts, .seed = out.seed()}),
+      settings.rollouts);
   out.pause("depth-limited search");
-  connect_four(out);
+  rl::lessons::ConnectFourSettings boards;
+  if (out.quick()) boards.boards = {{4, 4}};
+  print_connect_four(out, rl::lessons::solve_connect_four(boards));
   out.notice(
       "minimax and negamax visit the same 549,946 nodes and agree everywhere; alpha-beta returns "
       "the same values from a fraction of them, and a transposition table with good move ordering "
