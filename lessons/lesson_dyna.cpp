@@ -263,11 +263,17 @@ ChangingMaze changing_maze_figure(const ChangingMazeSettings& settings) {
           run.greedy_steps = greedy_path_length(after, agent.q(), start);
           return run;
         });
-    ChangingMazeAgent agent{.name = name, .mean_cumulative = {}, .greedy_steps = {}};
+    ChangingMazeAgent agent{
+        .name = name, .mean_cumulative = {}, .reward_after_switch = {}, .greedy_steps = {}};
     std::vector<std::vector<double>> cumulative;
     for (const Run& run : runs) {
       cumulative.push_back(run.cumulative);
       agent.greedy_steps.push_back(run.greedy_steps);
+      agent.reward_after_switch.push_back(
+          run.cumulative.back() -
+          (settings.switch_step > 0
+               ? run.cumulative[static_cast<std::size_t>(settings.switch_step - 1)]
+               : 0.0));
     }
     agent.mean_cumulative = cli::mean_of(cumulative);
     return agent;

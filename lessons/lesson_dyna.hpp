@@ -110,8 +110,9 @@ struct ChangingMazeSettings {
 };
 
 struct ChangingMazeAgent {
-  std::string name;                     // "Dyna-Q", "Dyna-Q+"
-  std::vector<double> mean_cumulative;  // cumulative reward at each time step, mean over runs
+  std::string name;                         // "Dyna-Q", "Dyna-Q+"
+  std::vector<double> mean_cumulative;      // cumulative reward at each time step, mean over runs
+  std::vector<double> reward_after_switch;  // per run, the reward of steps switch_step + 1 on
   // Per run, the steps of the greedy path (first maximum on ties) from S in the changed maze
   // with the final Q; −1 where it loops.
   std::vector<int> greedy_steps;
