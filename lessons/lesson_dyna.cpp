@@ -98,6 +98,12 @@ int greedy_path_length(const FiniteMdp& mdp, const rl::mdp::ActionValues& q, Sta
   return -1;
 }
 
+// A section's Dyna-Q options, with n planning steps.
+template <class Settings>
+rl::tabular::DynaQOptions dyna_q_options(const Settings& s, int n) {
+  return {.alpha = s.alpha, .gamma = s.gamma, .epsilon = s.epsilon, .planning_steps = n};
+}
+
 // The Dyna maze at a finer grid: every cell becomes rows × cols cells (S at the top left of its
 // block, G at the top right of its block, the maze's corner).
 FiniteMdp scaled_dyna_maze(int rows, int cols) {
@@ -145,17 +151,13 @@ std::vector<DynaStepsCurve> dyna_steps_figure(const FiniteMdp& maze,
                                               const DynaStepsSettings& settings) {
   std::vector<DynaStepsCurve> curves;
   for (const int n : settings.planning_steps) {
-    const tabular::DynaQOptions options{.alpha = settings.alpha,
-                                        .gamma = settings.gamma,
-                                        .epsilon = settings.epsilon,
-                                        .planning_steps = n};
     std::vector<int> truncated_per_run(static_cast<std::size_t>(settings.runs), 0);
     DynaStepsCurve c{.planning_steps = n, .mean_steps = {}, .truncated = 0};
     c.mean_steps = cli::mean_of_runs(
         settings.runs, settings.episodes, settings.threads, [&](int r, std::vector<double>& steps) {
           MdpEnvironment env(maze);
           Rng rng = run_rng(settings.seed, kStepsPerEpisode + static_cast<std::uint64_t>(n), r);
-          DynaQ agent(env, options);
+          DynaQ agent(env, dyna_q_options(settings, n));
           for (int e = 0; e < settings.episodes; ++e) {
             const tabular::EpisodeStats stats =
                 tabular::run_episode(env, agent, rng, {.max_steps = settings.max_steps});
@@ -179,14 +181,8 @@ DynaPolicies dyna_policies(const FiniteMdp& maze, const DynaPoliciesSettings& se
   MdpEnvironment envn(maze);
   Rng rng0 = run_rng(settings.seed, kPolicies, 0);
   Rng rngn = run_rng(settings.seed, kPolicies, 1);
-  DynaQ plain(env0, {.alpha = settings.alpha,
-                     .gamma = settings.gamma,
-                     .epsilon = settings.epsilon,
-                     .planning_steps = 0});
-  DynaQ planner(envn, {.alpha = settings.alpha,
-                       .gamma = settings.gamma,
-                       .epsilon = settings.epsilon,
-                       .planning_steps = n});
+  DynaQ plain(env0, dyna_q_options(settings, 0));
+  DynaQ planner(envn, dyna_q_options(settings, n));
   bool tracing = false;
   // The planning updates of a step happen inside update(), before the loop reports the real
   // one: keep them and hand them over after it, in the order of the book's box.
@@ -280,11 +276,7 @@ ChangingMaze changing_maze_figure(const ChangingMazeSettings& settings) {
   };
   ChangingMaze result;
   result.dyna_q = runs_of("Dyna-Q", curve, [&] {
-    return DynaQ(states, actions,
-                 {.alpha = settings.alpha,
-                  .gamma = settings.gamma,
-                  .epsilon = settings.epsilon,
-                  .planning_steps = settings.planning_steps});
+    return DynaQ(states, actions, dyna_q_options(settings, settings.planning_steps));
   });
   result.dyna_q_plus = runs_of("Dyna-Q+", curve + 1, [&] {
     return DynaQPlus(states, actions,
@@ -324,10 +316,7 @@ std::vector<SweepingMaze> sweeping_figure(const SweepingSettings& settings) {
         settings.runs, 2, settings.threads, [&](int r, std::vector<double>& backups) {
           MdpEnvironment env(maze);
           Rng rng = run_rng(settings.seed, kSweeping + 10 * k, r);
-          DynaQ dyna(env, {.alpha = settings.alpha,
-                           .gamma = settings.gamma,
-                           .epsilon = settings.epsilon,
-                           .planning_steps = settings.planning_steps});
+          DynaQ dyna(env, dyna_q_options(settings, settings.planning_steps));
           backups[0] = until_optimal(dyna, env, rng);
           Rng rng_ps = run_rng(settings.seed, kSweeping + 10 * k + 1, r);
           PrioritizedSweeping sweeping(env, {.alpha = settings.alpha,
