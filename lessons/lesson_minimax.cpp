@@ -133,6 +133,8 @@ ComplexityLadder complexity_ladder(const GameTreeSize& tic_tac_toe) {
   const long long games = tic_tac_toe.total_games;
   const double tree = std::log10(static_cast<double>(games));
   ComplexityLadder ladder;
+  // Tic-tac-toe as counted above; the larger games from Allis (1994), Tromp's count of the
+  // Connect Four positions, and the lecture's 3^361 boards and 250^150 games of Go.
   ladder.games = {
       {"tic-tac-toe", std::log10(static_cast<double>(positions)), tree,
        fmt::format("{} positions, {} games, counted", positions, games)},
@@ -140,6 +142,8 @@ ComplexityLadder complexity_ladder(const GameTreeSize& tic_tac_toe) {
       {"chess", 43.0, 123.0, "the lecture"},
       {"Go 19x19", 172.0, 360.0, "the lecture: 3^361, 250^150"},
   };
+  // The lecture's yardsticks in whole powers of ten: a century is 3.2e9 s, the universe
+  // 4.4e17 s old, and it holds about 10^80 atoms.
   ladder.bars = {
       {"tic-tac-toe", tree},    {"seconds in a century", 9},   {"age of universe (s)", 17},
       {"Connect Four 7x6", 21}, {"atoms in the universe", 80}, {"chess", 123},
@@ -180,6 +184,7 @@ ConnectFourSolution solve_connect_four(const ConnectFourSettings& settings) {
   }
   const ConnectFour small(
       {.rows = settings.first_moves_board.first, .cols = settings.first_moves_board.second});
+  solution.first_moves_board = settings.first_moves_board;
   solution.first_moves = move_values(small, small.initial_state(), {.tt_log2_size = 18});
   return solution;
 }
@@ -455,7 +460,9 @@ void print_connect_four(rl::cli::Output& out, const rl::lessons::ConnectFourSolu
                    static_cast<double>(r.stats.tt_hits), r.stats.seconds});
   }
   out.table(table);
-  std::string line = "  4 x 4, value of each first column:";
+  std::string line =
+      fmt::format("  {} x {}, value of each first column:", solution.first_moves_board.first,
+                  solution.first_moves_board.second);
   for (const ActionValue& av : solution.first_moves)
     line += fmt::format("  {}: {}", av.action, signed_value(av.value));
   out.line(line);

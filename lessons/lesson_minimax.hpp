@@ -161,6 +161,7 @@ struct SolvedBoard {
 
 struct ConnectFourSolution {
   std::vector<SolvedBoard> boards;
+  std::pair<int, int> first_moves_board;           // rows x cols
   std::vector<planning::ActionValue> first_moves;  // each first column, for the first player
 };
 

@@ -452,6 +452,7 @@ TEST(ConnectFourSolved, SmallBoardsAreDraws) {
   // The brute force on 4 x 4: a draw, and so is every first column.
   SmallConnectFour brute(4, 4);
   EXPECT_EQ(brute.value(), 0);
+  EXPECT_EQ(s.first_moves_board, (std::pair{4, 4}));
   ASSERT_EQ(s.first_moves.size(), 4U);
   for (const auto& av : s.first_moves) {
     EXPECT_EQ(av.value, brute.value_of(av.action)) << "column " << av.action;
