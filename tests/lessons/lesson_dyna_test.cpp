@@ -156,7 +156,8 @@ TEST(LessonDynaFigure82, TheShortestPathIs14Steps) {
 TEST(LessonDynaFigure82, TheFirstEpisodeIsTheSameRandomWalkForEveryN) {
   // The exact expected length of a uniform random walk from S to G, and its standard deviation.
   const StepsToGoal walk = random_walk(mdp::dyna_maze());
-  // The book: the first episode takes hundreds of steps (Figure 8.2 starts near 800).
+  // The book: before G is first reached nothing is learned, so the first episode is long for
+  // every n (hundreds of steps, up to about 1700).
   EXPECT_GT(walk.mean, 200.0);
   EXPECT_LT(walk.mean, 1700.0);
   // Each curve's first episode is a mean of kRuns independent walks: within 4 standard errors
