@@ -30,12 +30,12 @@
 #include "lessons/cli/blocks.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/registry.hpp"
+#include "lessons/cli/runs.hpp"
 #include "lessons/lesson_fa.hpp"
 #include "lessons/text/chart.hpp"
 #include "lessons/text/grid.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
-#include "mdp/worker_team.hpp"
 
 namespace rl::lessons {
 
@@ -202,6 +202,151 @@ TileRange mountain_car_tile_range(const std::string& name) {
   return range;
 }
 
+namespace {
+// Episodes without a time limit (the book's) still stop here, so a stuck policy cannot hang.
+constexpr int kBookLimit = 100000;
+
+deep::MountainCar make_env(const FaSettings& s) {
+  return deep::MountainCar({.time_limit = s.time_limit > 0 ? s.time_limit : kBookLimit});
+}
+
+deep::SemiGradientSarsa make_agent(const FaSettings& s, double alpha) {
+  return deep::SemiGradientSarsa(mountain_car_coder(s), 3, {.alpha = alpha, .epsilon = s.epsilon});
+}
+
+// Random streams, one per section.
+enum Stream : std::uint64_t { kSurface = 1, kAlphaCurves = 10, kDemo = 40 };
+}  // namespace
+
+deep::TileCoder mountain_car_coder(const FaSettings& s) {
+  const TileRange range = mountain_car_tile_range(s.tile_range);
+  return deep::TileCoder({range.position_low, range.velocity_low},
+                         {range.position_high, range.velocity_high},
+                         {.num_tilings = s.tilings,
+                          .tiles_per_dimension = s.tiles,
+                          .offsets = s.offsets == "uniform" ? deep::TileOffsets::Uniform
+                                                            : deep::TileOffsets::Asymmetric});
+}
+
+CostSurface cost_to_go(const deep::SemiGradientSarsa& agent, int rows, int cols) {
+  const deep::MountainCar env;
+  CostSurface out{rows, cols, {}};
+  const double x_lo = env.observation_low(0), x_hi = env.observation_high(0);
+  const double v_lo = env.observation_low(1), v_hi = env.observation_high(1);
+  for (int r = 0; r < rows; ++r) {
+    const double v = v_hi - (r + 0.5) * (v_hi - v_lo) / rows;
+    for (int c = 0; c < cols; ++c) {
+      const double x = x_lo + (c + 0.5) * (x_hi - x_lo) / cols;
+      const double state[2] = {x, v};
+      out.cost.push_back(-agent.max_value(state));
+    }
+  }
+  return out;
+}
+
+// Figure 10.1: episodes of semi-gradient SARSA (eq. 10.1) in one run.
+SurfaceFigure figure_10_1(const FaSettings& s, double alpha, const std::vector<int>& counts,
+                          int traced_updates) {
+  deep::MountainCar env = make_env(s);
+  deep::SemiGradientSarsa agent = make_agent(s, alpha);
+  Rng rng = make_rng(derive_seed(s.seed, kSurface));
+  std::vector<CostSurface> surfaces, overviews;
+  std::vector<int> lengths;
+  std::vector<deep::SemiGradientUpdate> traced;
+  int first_episode_steps = 0;
+  std::size_t next = 0;
+  for (int e = 1; !counts.empty() && e <= counts.back(); ++e) {
+    const deep::SarsaEpisode episode =
+        e == 1 && traced_updates > 0
+            ? deep::run_sarsa_episode(env, agent, rng,
+                                      [&](const deep::SemiGradientUpdate& u) {
+                                        if (static_cast<int>(traced.size()) < traced_updates) {
+                                          traced.push_back(u);
+                                        }
+                                      })
+            : deep::run_sarsa_episode(env, agent, rng);
+    if (e == 1) first_episode_steps = episode.steps;
+    if (e == counts[next]) {
+      surfaces.push_back(cost_to_go(agent, 14, 20));
+      overviews.push_back(cost_to_go(agent, 10, 16));
+      lengths.push_back(episode.steps);
+      ++next;
+    }
+  }
+  return {.counts = counts,
+          .surfaces = std::move(surfaces),
+          .overviews = std::move(overviews),
+          .lengths = std::move(lengths),
+          .traced = std::move(traced),
+          .first_episode_steps = first_episode_steps,
+          .agent = std::move(agent)};
+}
+
+std::vector<double> steps_per_episode(const FaSettings& s, double alpha, int episodes,
+                                      std::uint64_t stream, int run) {
+  deep::MountainCar env = make_env(s);
+  deep::SemiGradientSarsa agent = make_agent(s, alpha);
+  Rng rng = make_rng(derive_seed(stream, static_cast<std::uint64_t>(run)));
+  std::vector<double> steps;
+  steps.reserve(static_cast<std::size_t>(episodes));
+  for (int e = 0; e < episodes; ++e)
+    steps.push_back(deep::run_sarsa_episode(env, agent, rng).steps);
+  return steps;
+}
+
+// Figure 10.2: curve k draws from derive_seed(seed, 10 + k), its run r from derive_seed(that, r).
+std::vector<AlphaCurve> figure_10_2(const FaSettings& s, const std::vector<double>& alphas,
+                                    int episodes, int runs) {
+  std::vector<AlphaCurve> curves;
+  for (std::size_t k = 0; k < alphas.size(); ++k) {
+    const std::uint64_t stream = derive_seed(s.seed, kAlphaCurves + k);
+    AlphaCurve c;
+    c.alpha = alphas[k];
+    c.mean = cli::mean_of_runs(runs, episodes, s.threads, [&](int r, std::vector<double>& steps) {
+      steps = steps_per_episode(s, alphas[k], episodes, stream, r);
+    });
+    const std::size_t head = std::min<std::size_t>(50, c.mean.size());
+    const std::size_t tail = std::min<std::size_t>(100, c.mean.size());
+    for (std::size_t i = 0; i < head; ++i) c.first50 += c.mean[i] / static_cast<double>(head);
+    for (std::size_t i = c.mean.size() - tail; i < c.mean.size(); ++i) {
+      c.last += c.mean[i] / static_cast<double>(tail);
+    }
+    curves.push_back(std::move(c));
+  }
+  return curves;
+}
+
+GreedyEpisode greedy_episode(const FaSettings& s, const deep::SemiGradientSarsa& agent,
+                             bool ascii_frames) {
+  deep::MountainCar env({.time_limit = s.time_limit > 0 ? s.time_limit : 1000});
+  Rng rng = make_rng(derive_seed(s.seed, kDemo));
+  GreedyEpisode g;
+  const std::span<const double> start = env.reset(rng);
+  g.positions.push_back(start[0]);
+  g.velocities.push_back(start[1]);
+  g.frames.push_back(env.render(ascii_frames));
+  deep::ControlStep step;
+  do {
+    const int a = agent.greedy_action(env.observation(), rng);
+    step = env.step(a, rng);
+    g.actions.push_back(a);
+    g.positions.push_back(step.observation[0]);
+    g.velocities.push_back(step.observation[1]);
+    // A turning point: the velocity changes sign (the first one ends the first swing).
+    const std::size_t n = g.velocities.size();
+    if (n >= 3 && g.velocities[n - 2] * g.velocities[n - 1] < 0.0) {
+      if (g.turns.empty()) g.frames.push_back(env.render(ascii_frames));
+      g.turns.push_back({.step = static_cast<int>(n - 1),
+                         .position = g.positions[n - 1],
+                         .velocity = g.velocities[n - 1],
+                         .action = a});
+    }
+  } while (!step.terminated && !step.truncated);
+  g.reached_goal = step.terminated;
+  g.frames.push_back(env.render(ascii_frames));
+  return g;
+}
+
 }  // namespace rl::lessons
 
 namespace {
@@ -211,48 +356,20 @@ using rl::deep::MountainCar;
 using rl::deep::SemiGradientSarsa;
 using rl::deep::TileCoder;
 
-// Episodes without a time limit (the book's) still stop here, so a stuck policy cannot hang.
-constexpr int kBookLimit = 100000;
-
 struct Settings {
-  int episodes = 0;      // Figure 10.2 episodes; 0: 500 (100 with --quick)
-  int runs = 0;          // Figure 10.2 runs; 0: 10 (2 with --quick)
-  double alpha = 0.5;    // Figure 10.1 and the demo, per update (0.5/8 a weight with 8 tilings)
-  double epsilon = 0.0;  // the book's: optimistic zero values explore
-  int tilings = 8;
-  int tiles = 8;
-  std::string offsets = "asymmetric";
-  std::string tile_range = "book";  // book: x in [-1.2, 0.5] as Example 10.1; full: [-1.2, 0.6]
-  int time_limit = 0;               // 0: none (the book's); 200 is MountainCar-v0
+  rl::lessons::FaSettings fa;
+  int episodes = 0;    // Figure 10.2 episodes; 0: 500 (100 with --quick)
+  int runs = 0;        // Figure 10.2 runs; 0: 10 (2 with --quick)
+  double alpha = 0.5;  // Figure 10.1 and the demo, per update (0.5/8 a weight with 8 tilings)
   std::string snapshots = "1,12,104,1000,9000";
-  int threads = 2;
 };
 
-// Curves, numbered for their random streams.
-enum Curve : std::uint64_t { kSurface = 1, kAlphaCurves = 10, kDemo = 40 };
+constexpr int kTracedUpdates = 20;  // --trace: the first updates of episode 1
 
 using rl::cli::number;
 
-MountainCar make_env(const Settings& s) {
-  return MountainCar({.time_limit = s.time_limit > 0 ? s.time_limit : kBookLimit});
-}
-
-TileCoder make_coder(const Settings& s) {
-  const rl::lessons::TileRange range = rl::lessons::mountain_car_tile_range(s.tile_range);
-  return TileCoder({range.position_low, range.velocity_low},
-                   {range.position_high, range.velocity_high},
-                   {.num_tilings = s.tilings,
-                    .tiles_per_dimension = s.tiles,
-                    .offsets = s.offsets == "uniform" ? rl::deep::TileOffsets::Uniform
-                                                      : rl::deep::TileOffsets::Asymmetric});
-}
-
-SemiGradientSarsa make_agent(const Settings& s, double alpha) {
-  return SemiGradientSarsa(make_coder(s), 3, {.alpha = alpha, .epsilon = s.epsilon});
-}
-
 // "position tiles 1.7/8 = 0.2125 wide (the book's scaling, ...)": which tiling is in use.
-std::string tile_range_text(const Settings& s) {
+std::string tile_range_text(const rl::lessons::FaSettings& s) {
   const rl::lessons::TileRange r = rl::lessons::mountain_car_tile_range(s.tile_range);
   const double span = r.position_high - r.position_low;
   return fmt::format("position tiles {}/{} = {:.4g} wide over [{}, {}], {}", number(span), s.tiles,
@@ -288,35 +405,8 @@ std::vector<int> parse_snapshots(const std::string& text) {
 // ---------------------------------------------------------------------------------------------
 // The cost-to-go surface -max_a q(x, v, w) on a grid of cell centres.
 
-constexpr int kGridCols = 20;   // positions
-constexpr int kGridRows = 14;   // velocities, the fastest positive at the top
-constexpr int kShadeCols = 16;  // the overview maps: five side by side fit 100 columns
-constexpr int kShadeRows = 10;
-
-struct Surface {
-  int rows = 0;
-  int cols = 0;
-  std::vector<double> cost;  // row-major, row 0 = highest velocity
-};
-
-Surface cost_to_go(const SemiGradientSarsa& agent, int rows, int cols) {
-  const MountainCar env;
-  Surface out{rows, cols, {}};
-  const double x_lo = env.observation_low(0), x_hi = env.observation_high(0);
-  const double v_lo = env.observation_low(1), v_hi = env.observation_high(1);
-  for (int r = 0; r < rows; ++r) {
-    const double v = v_hi - (r + 0.5) * (v_hi - v_lo) / rows;
-    for (int c = 0; c < cols; ++c) {
-      const double x = x_lo + (c + 0.5) * (x_hi - x_lo) / cols;
-      const double s[2] = {x, v};
-      out.cost.push_back(-agent.max_value(s));
-    }
-  }
-  return out;
-}
-
 // A shade map: darker = costlier, scaled between the map's own smallest and largest cost.
-std::string shade_map(const Surface& surface, const std::string& title,
+std::string shade_map(const rl::lessons::CostSurface& surface, const std::string& title,
                       const rl::text::Style& style) {
   static const char* const kUnicode[] = {" ", "░", "▒", "▓", "█"};
   static const char* const kAscii[] = {" ", ".", ":", "-", "=", "+", "*", "#", "%", "@"};
@@ -343,7 +433,7 @@ std::string shade_map(const Surface& surface, const std::string& title,
 }
 
 // The numbers: one 4-column cell per grid point, velocity labels on the left, positions below.
-std::string value_grid(const Surface& surface, const std::string& title,
+std::string value_grid(const rl::lessons::CostSurface& surface, const std::string& title,
                        const rl::text::Style& style) {
   const MountainCar env;
   const double v_lo = env.observation_low(1), v_hi = env.observation_high(1);
@@ -385,7 +475,7 @@ std::string value_grid(const Surface& surface, const std::string& title,
   return out;
 }
 
-std::string surface_csv(const Surface& surface) {
+std::string surface_csv(const rl::lessons::CostSurface& surface) {
   const MountainCar env;
   const double v_lo = env.observation_low(1), v_hi = env.observation_high(1);
   const double x_lo = env.observation_low(0), x_hi = env.observation_high(0);
@@ -414,8 +504,9 @@ std::string trace_line(int episode, int t, const rl::deep::SemiGradientUpdate& u
                      t, env.action_name(u.action), u.old_value, u.new_value, target, u.target);
 }
 
-SemiGradientSarsa print_surfaces(rl::cli::Output& out, const Settings& s,
-                                 const std::vector<int>& counts, double alpha) {
+rl::lessons::SurfaceFigure print_surfaces(rl::cli::Output& out, const Settings& settings,
+                                          const std::vector<int>& counts, double alpha) {
+  const rl::lessons::FaSettings& s = settings.fa;
   out.heading(
       "Mountain Car with tile coding - Sutton & Barto, Example 10.1 / Figure 10.1",
       fmt::format("MountainCar-v0 dynamics: x in [-1.2, 0.6], v in [-0.07, 0.07], -1 per step\n"
@@ -429,35 +520,25 @@ SemiGradientSarsa print_surfaces(rl::cli::Output& out, const Settings& s,
   out.formula("q(s,a,w) = sum of w[i,a] over the active tile i of each tiling, so grad q = x(s,a)");
   out.line();
 
-  MountainCar env = make_env(s);
-  SemiGradientSarsa agent = make_agent(s, alpha);
-  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kSurface));
-  std::vector<Surface> surfaces;   // the numbers
-  std::vector<Surface> overviews;  // the shade maps
-  std::vector<int> lengths;
-  int next = 0;
-  for (int e = 1; e <= counts.back(); ++e) {
-    rl::deep::SarsaEpisode episode;
-    if (out.trace() && e == 1) {
-      int t = 0;
-      episode = rl::deep::run_sarsa_episode(env, agent, rng, [&](const auto& u) {
-        if (++t <= 20) out.line(trace_line(e, t, u, env));
-      });
-      out.line(fmt::format("  ... (the first 20 updates) episode 1 took {} steps", episode.steps));
-    } else {
-      episode = rl::deep::run_sarsa_episode(env, agent, rng);
+  rl::lessons::SurfaceFigure f =
+      rl::lessons::figure_10_1(s, alpha, counts, out.trace() ? kTracedUpdates : 0);
+  if (out.trace()) {
+    const rl::deep::MountainCar env;
+    for (std::size_t t = 0; t < f.traced.size(); ++t) {
+      out.line(trace_line(1, static_cast<int>(t + 1), f.traced[t], env));
     }
-    if (e == counts[static_cast<std::size_t>(next)]) {
-      surfaces.push_back(cost_to_go(agent, kGridRows, kGridCols));
-      overviews.push_back(cost_to_go(agent, kShadeRows, kShadeCols));
-      lengths.push_back(episode.steps);
-      ++next;
-      if (out.options().step) {
-        out.line(fmt::format("episode {}: {} steps", e, episode.steps));
-        out.pause(fmt::format("episode {}", e));
-      }
+    out.line(
+        fmt::format("  ... (the first 20 updates) episode 1 took {} steps", f.first_episode_steps));
+  }
+  if (out.options().step) {
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      out.line(fmt::format("episode {}: {} steps", counts[i], f.lengths[i]));
+      out.pause(fmt::format("episode {}", counts[i]));
     }
   }
+  const std::vector<rl::lessons::CostSurface>& overviews = f.overviews;
+  const std::vector<rl::lessons::CostSurface>& surfaces = f.surfaces;
+  const std::vector<int>& lengths = f.lengths;
   // An overview like the book's row of surfaces: small shade maps side by side.
   for (std::size_t i = 0; i < overviews.size(); i += 5) {
     std::vector<std::string> blocks;
@@ -487,27 +568,16 @@ SemiGradientSarsa print_surfaces(rl::cli::Output& out, const Settings& s,
       "and falls towards the goal (high x, v > 0) along the band of states that swing back and "
       "forth with growing energy; corners never visited keep cost 0. Tile coding generalizes: "
       "one update changes the value of every state that shares a tile with S.");
-  return agent;
+  return f;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Figure 10.2: steps per episode for three step sizes.
 
-std::vector<double> steps_per_episode(const Settings& s, double alpha, int episodes,
-                                      std::uint64_t stream, int run) {
-  MountainCar env = make_env(s);
-  SemiGradientSarsa agent = make_agent(s, alpha);
-  Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(run)));
-  std::vector<double> steps;
-  steps.reserve(static_cast<std::size_t>(episodes));
-  for (int e = 0; e < episodes; ++e)
-    steps.push_back(rl::deep::run_sarsa_episode(env, agent, rng).steps);
-  return steps;
-}
-
-void print_alpha_curves(rl::cli::Output& out, const Settings& s, double extra_alpha) {
-  const int episodes = s.episodes > 0 ? s.episodes : (out.quick() ? 100 : 500);
-  const int runs = s.runs > 0 ? s.runs : (out.quick() ? 2 : 10);
+void print_alpha_curves(rl::cli::Output& out, const Settings& settings, double extra_alpha) {
+  const rl::lessons::FaSettings& s = settings.fa;
+  const int episodes = settings.episodes > 0 ? settings.episodes : (out.quick() ? 100 : 500);
+  const int runs = settings.runs > 0 ? settings.runs : (out.quick() ? 2 : 10);
   std::vector<double> alphas = {0.1, 0.2, 0.5};
   if (std::find(alphas.begin(), alphas.end(), extra_alpha) == alphas.end()) {
     alphas.push_back(extra_alpha);
@@ -516,27 +586,12 @@ void print_alpha_curves(rl::cli::Output& out, const Settings& s, double extra_al
               fmt::format("steps per episode, mean over {} runs of {} episodes (the book: 100 "
                           "runs); {} tilings, epsilon = {}\n{}",
                           runs, episodes, s.tilings, number(s.epsilon), tile_range_text(s)));
-  std::vector<std::vector<double>> means;
-  for (std::size_t k = 0; k < alphas.size(); ++k) {
-    const std::uint64_t stream = rl::derive_seed(out.seed(), kAlphaCurves + k);
-    std::vector<std::vector<double>> per_run(static_cast<std::size_t>(runs));
-    rl::WorkerTeam team(std::max(1, std::min(s.threads, runs)));
-    const int parts = team.size();
-    team.run([&](int part) {
-      for (int r = part; r < runs; r += parts) {
-        per_run[static_cast<std::size_t>(r)] = steps_per_episode(s, alphas[k], episodes, stream, r);
-      }
-    });
-    std::vector<double> mean(static_cast<std::size_t>(episodes), 0.0);
-    for (const std::vector<double>& run : per_run) {
-      for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += run[i] / runs;
-    }
-    means.push_back(std::move(mean));
-  }
+  const std::vector<rl::lessons::AlphaCurve> curves =
+      rl::lessons::figure_10_2(s, alphas, episodes, runs);
   std::vector<rl::text::Series> series;
-  for (std::size_t k = 0; k < alphas.size(); ++k) {
+  for (const rl::lessons::AlphaCurve& c : curves) {
     series.push_back(
-        {.name = fmt::format("alpha={}/{}", number(alphas[k]), s.tilings), .y = means[k], .x = {}});
+        {.name = fmt::format("alpha={}/{}", number(c.alpha), s.tilings), .y = c.mean, .x = {}});
   }
   out.chart(series, {.title = "Figure 10.2: Mountain Car steps per episode (mean over runs)",
                      .x_label = "episode",
@@ -553,24 +608,15 @@ void print_alpha_curves(rl::cli::Output& out, const Settings& s, double extra_al
                    "solved (< 200)?"};
   table.row_label_header = "alpha";
   table.precision = {0, 1, 1};
-  std::vector<double> lasts;  // mean steps over the last 100 episodes, per alpha
-  for (std::size_t k = 0; k < alphas.size(); ++k) {
-    const std::vector<double>& m = means[k];
-    const std::size_t head = std::min<std::size_t>(50, m.size());
-    const std::size_t tail = std::min<std::size_t>(100, m.size());
-    double first50 = 0.0, last = 0.0;
-    for (std::size_t i = 0; i < head; ++i) first50 += m[i] / static_cast<double>(head);
-    for (std::size_t i = m.size() - tail; i < m.size(); ++i)
-      last += m[i] / static_cast<double>(tail);
-    lasts.push_back(last);
-    table.add_row(fmt::format("{}/{}", number(alphas[k]), s.tilings),
-                  {m.front(), first50, last, std::string(last < 200.0 ? "yes" : "no")});
+  for (const rl::lessons::AlphaCurve& c : curves) {
+    table.add_row(fmt::format("{}/{}", number(c.alpha), s.tilings),
+                  {c.mean.front(), c.first50, c.last, std::string(c.last < 200.0 ? "yes" : "no")});
   }
   out.table(table);
   std::string solved;
-  for (std::size_t k = 0; k < alphas.size(); ++k) {
-    if (lasts[k] < 200.0) {
-      solved += fmt::format("{}{}/{}", solved.empty() ? "" : ", ", number(alphas[k]), s.tilings);
+  for (const rl::lessons::AlphaCurve& c : curves) {
+    if (c.last < 200.0) {
+      solved += fmt::format("{}{}/{}", solved.empty() ? "" : ", ", number(c.alpha), s.tilings);
     }
   }
   out.notice(fmt::format(
@@ -578,7 +624,8 @@ void print_alpha_curves(rl::cli::Output& out, const Settings& s, double extra_al
       "episode, 0.1/8 near {:.0f}. Each update moves q(S,A) by alpha times the TD error, spread "
       "over the {} active tiles; much larger steps (try --alpha 1) make the values jump. Fewer "
       "than 200 steps per episode on average over the last {} episodes: {}.",
-      lasts[2], lasts[0], s.tilings, std::min(100, episodes), solved.empty() ? "none" : solved));
+      curves[2].last, curves[0].last, s.tilings, std::min(100, episodes),
+      solved.empty() ? "none" : solved));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -613,59 +660,34 @@ void print_control_steps(rl::cli::Output& out,
 // ---------------------------------------------------------------------------------------------
 // The learned greedy policy on the hill.
 
-void print_greedy_episode(rl::cli::Output& out, const Settings& s, const SemiGradientSarsa& agent) {
+void print_greedy_episode(rl::cli::Output& out, const Settings& settings,
+                          const SemiGradientSarsa& agent) {
   out.heading("The learned greedy policy",
               "one episode from a usual start, acting greedily on q (epsilon = 0)");
-  MountainCar env({.time_limit = s.time_limit > 0 ? s.time_limit : 1000});
-  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kDemo));
-  const bool ascii = !out.style().unicode;
-  std::vector<double> positions;
-  std::vector<double> velocities;
-  std::vector<int> actions;
-  const std::span<const double> start = env.reset(rng);
-  positions.push_back(start[0]);
-  velocities.push_back(start[1]);
-  const std::string first_frame = env.render(ascii);
-  std::string turn_frame;
-  rl::deep::ControlStep step;
-  do {
-    const int a = agent.greedy_action(env.observation(), rng);
-    step = env.step(a, rng);
-    actions.push_back(a);
-    positions.push_back(step.observation[0]);
-    velocities.push_back(step.observation[1]);
-    // The first turning point (the velocity changes sign): the end of the first swing.
-    const std::size_t n = velocities.size();
-    if (turn_frame.empty() && n >= 3 && velocities[n - 2] * velocities[n - 1] < 0.0) {
-      turn_frame = env.render(ascii);
-    }
-  } while (!step.terminated && !step.truncated);
-  const int steps = env.elapsed_steps();
-
-  out.print(first_frame + "\n");
-  if (!turn_frame.empty()) out.print(turn_frame + "\n");
-  out.print(env.render(ascii) + "\n");
+  const rl::lessons::GreedyEpisode g =
+      rl::lessons::greedy_episode(settings.fa, agent, !out.style().unicode);
+  for (const std::string& frame : g.frames) out.print(frame + "\n");
 
   // Every turning point: where the car stops and rolls back.
+  const MountainCar env;
   rl::text::Table turns;
   turns.title = "Turning points of the greedy episode (the velocity changes sign)";
   turns.columns = {"step", "position", "velocity", "height", "action"};
   turns.precision = {0, 3, 4, 3};
-  for (std::size_t t = 1; t + 1 < velocities.size(); ++t) {
-    if (velocities[t] * velocities[t + 1] < 0.0) {
-      turns.add_row({static_cast<double>(t + 1), positions[t + 1], velocities[t + 1],
-                     MountainCar::height(positions[t + 1]), env.action_name(actions[t])});
-    }
+  for (const rl::lessons::TurningPoint& t : g.turns) {
+    turns.add_row({static_cast<double>(t.step), t.position, t.velocity,
+                   MountainCar::height(t.position), env.action_name(t.action)});
   }
   out.table(turns);
+  const std::vector<double>& positions = g.positions;
   // The position over time, at most 80 samples.
   std::vector<double> sampled;
   const std::size_t stride = (positions.size() + 79) / 80;
   for (std::size_t t = 0; t < positions.size(); t += stride) sampled.push_back(positions[t]);
   out.line(fmt::format("position over time: {}", rl::text::sparkline(sampled, out.style())));
   out.line(fmt::format("{} after {} steps, from x = {:.3f}",
-                       step.terminated ? "reached the goal" : "did not reach the goal", steps,
-                       positions.front()));
+                       g.reached_goal ? "reached the goal" : "did not reach the goal",
+                       g.actions.size(), positions.front()));
   out.line();
   out.notice(fmt::format(
       "the engine is too weak to climb the right hill directly, so the greedy policy rocks the "
@@ -686,54 +708,55 @@ int run_lesson_fa(int argc, char** argv) {
                 1, 100000);
   app.add_real("--alpha", s.alpha, "Step size of Fig 10.1 (0.5 = 0.5/8 a weight), also in Fig 10.2",
                1e-6, 1.0);
-  app.add_probability("--epsilon", s.epsilon, "Exploration (default 0, as in the book)");
-  app.add_count("--tilings", s.tilings, "Number of tilings", 1, TileCoder::kMaxTilings);
-  app.add_count("--tiles", s.tiles, "Tiles per dimension of each tiling", 1, 100);
-  app.add_choice("--offsets", s.offsets, "Tiling offsets", {"asymmetric", "uniform"});
-  app.add_choice("--tile-range", s.tile_range,
+  app.add_probability("--epsilon", s.fa.epsilon, "Exploration (default 0, as in the book)");
+  app.add_count("--tilings", s.fa.tilings, "Number of tilings", 1, TileCoder::kMaxTilings);
+  app.add_count("--tiles", s.fa.tiles, "Tiles per dimension of each tiling", 1, 100);
+  app.add_choice("--offsets", s.fa.offsets, "Tiling offsets", {"asymmetric", "uniform"});
+  app.add_choice("--tile-range", s.fa.tile_range,
                  "Position range the tiles span: book (Example 10.1's 8x/(0.5+1.2): [-1.2, 0.5]) "
                  "or full ([-1.2, 0.6])",
                  {"book", "full"});
-  app.add_count("--time-limit", s.time_limit,
+  app.add_count("--time-limit", s.fa.time_limit,
                 "Cut episodes at N steps (0: never, as the book; 200: MountainCar-v0)", 0, 1000000);
   app.add_text("--snapshots", s.snapshots,
                "Episode counts of the Figure 10.1 surfaces (1,12,104 with --quick)");
-  app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
+  app.add_count("--threads", s.fa.threads, "Worker threads (the results do not depend on it)", 1,
+                256);
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   rl::cli::Output& out = app.out();
   // Every flag is checked before anything is printed.
   std::vector<int> counts = parse_snapshots(s.snapshots);
   if (out.quick() && s.snapshots == Settings{}.snapshots) counts = {1, 12, 104};
   const double alpha = s.alpha;
-  const int features = make_coder(s).num_features();
-  (void)make_agent(s, alpha);  // the agent's options
+  s.fa.seed = out.seed();
+  const int features = rl::lessons::mountain_car_coder(s.fa).num_features();
+  (void)SemiGradientSarsa(rl::lessons::mountain_car_coder(s.fa), 3,
+                          {.alpha = alpha, .epsilon = s.fa.epsilon});  // the agent's options
   const std::vector<rl::lessons::ControlStepExample> steps = rl::lessons::control_step_examples();
 
   out.heading("Function approximation (Sutton & Barto, chapter 10)",
               fmt::format("From tables to features: q(s,a) = w^T x(s,a), learned by "
                           "semi-gradient SARSA, with tile coding\nturning the continuous "
                           "Mountain Car state into {} active features out of {} per action",
-                          s.tilings, features));
+                          s.fa.tilings, features));
   print_control_steps(out, steps);
   out.pause("one step by hand");
-  const SemiGradientSarsa agent = print_surfaces(out, s, counts, alpha);
+  const rl::lessons::SurfaceFigure surfaces = print_surfaces(out, s, counts, alpha);
   out.pause("Figure 10.1");
   print_alpha_curves(out, s, alpha);
   out.pause("Figure 10.2");
-  print_greedy_episode(out, s, agent);
+  print_greedy_episode(out, s, surfaces.agent);
   return 0;
 }
 
 // The tour's picture: Fig 10.2's steps per episode on Mountain Car for two step sizes, with the
 // lesson's default tiling (one run of 100 episodes each).
 void preview_fa(rl::cli::Output& out) {
-  const Settings settings;
+  rl::lessons::FaSettings settings;
+  settings.seed = out.seed();
   std::vector<rl::text::Series> series;
-  for (const double alpha : {0.1, 0.5}) {
-    std::vector<double> steps =
-        steps_per_episode(settings, alpha, 100, rl::derive_seed(out.seed(), kAlphaCurves), 0);
-    series.push_back(
-        {.name = fmt::format("alpha = {}/8", number(alpha * 8)), .y = std::move(steps), .x = {}});
+  for (const rl::lessons::AlphaCurve& c : rl::lessons::figure_10_2(settings, {0.1, 0.5}, 100, 1)) {
+    series.push_back({.name = fmt::format("alpha = {}/8", number(c.alpha)), .y = c.mean, .x = {}});
   }
   out.line(rl::text::render_line_chart(
       series,

@@ -1,7 +1,9 @@
 // lesson-fa's hand-checkable steps of the control environments, against the environments'
-// documented equations worked by hand, and the tile ranges of its Mountain Car tiling.
+// documented equations worked by hand, the tile ranges of its Mountain Car tiling, and its
+// Figures 10.1 and 10.2 and greedy episode against the book and Mountain Car's equations.
 #include "lessons/lesson_fa.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -11,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"
+#include "core/rng.hpp"
 
 namespace {
 
@@ -148,6 +151,119 @@ TEST(MountainCarTileRange, TheBooksScalingAndTheFullRange) {
   EXPECT_DOUBLE_EQ(full.position_high, 0.6);
   EXPECT_NEAR((full.position_high - full.position_low) / 8.0, 0.225, 1e-12);
   EXPECT_THROW(rl::lessons::mountain_car_tile_range("wide"), rl::InvalidOption);
+}
+
+// The cell of a cost surface nearest to (x, v): the grids span x in [-1.2, 0.6] (columns) and
+// v from +0.07 (row 0) down to -0.07.
+double cost_at(const rl::lessons::CostSurface& surface, double x, double v) {
+  const int col = std::clamp(static_cast<int>((x + 1.2) / 1.8 * surface.cols), 0, surface.cols - 1);
+  const int row =
+      std::clamp(static_cast<int>((0.07 - v) / 0.14 * surface.rows), 0, surface.rows - 1);
+  return surface.cost[static_cast<std::size_t>(row * surface.cols + col)];
+}
+
+TEST(LessonFaFigure101, OptimisticValuesExploreThenASpiralForms) {
+  const rl::lessons::FaSettings settings;  // the book's: 8 tilings of 8 x 8, epsilon = 0
+  const rl::lessons::SurfaceFigure f = rl::lessons::figure_10_1(settings, 0.5, {1, 104}, 20);
+  ASSERT_EQ(f.surfaces.size(), 2U);
+  EXPECT_EQ(f.surfaces[0].rows, 14);
+  EXPECT_EQ(f.surfaces[0].cols, 20);
+  EXPECT_EQ(f.overviews[0].rows * f.overviews[0].cols, 160);
+  EXPECT_EQ(f.lengths[0], f.first_episode_steps);
+  ASSERT_EQ(f.traced.size(), 20U);
+  // Each traced update is eq. 10.1 with R = −1, γ = 1: target = −1 + q(S′, A′).
+  for (const rl::deep::SemiGradientUpdate& u : f.traced) {
+    EXPECT_DOUBLE_EQ(u.reward, -1.0);
+    EXPECT_DOUBLE_EQ(u.target, -1.0 + u.discount * u.bootstrap);
+  }
+  // q_0 = 0 is optimistic, so the first episode wanders: the book's first episode takes 428
+  // steps; any first episode takes far more than the ~110 of a learned policy.
+  EXPECT_GT(f.first_episode_steps, 200);
+  // After one episode, a fast rightward state at the far left was never near the path (no tile
+  // in common with it), so its cost is still exactly 0.
+  EXPECT_EQ(cost_at(f.surfaces[0], -1.15, 0.065), 0.0);
+  // After 104 episodes (Figure 10.1's third panel): costliest at rest at the valley's bottom, and
+  // cheap near the goal moving right.
+  const double valley = cost_at(f.surfaces[1], -0.5, 0.0);
+  const double near_goal = cost_at(f.surfaces[1], 0.45, 0.06);
+  EXPECT_GT(valley, 60.0);
+  EXPECT_LT(near_goal, 20.0);
+}
+
+TEST(LessonFaFigure101, TheGreedyEpisodeFollowsMountainCarsEquations) {
+  const rl::lessons::FaSettings settings;
+  const rl::lessons::SurfaceFigure f = rl::lessons::figure_10_1(settings, 0.5, {104});
+  const rl::lessons::GreedyEpisode g = rl::lessons::greedy_episode(settings, f.agent, true);
+  ASSERT_TRUE(g.reached_goal);
+  ASSERT_EQ(g.positions.size(), g.actions.size() + 1);
+  EXPECT_GE(g.positions.front(), -0.6);  // Gymnasium's start: x ~ U[-0.6, -0.4), v = 0
+  EXPECT_LT(g.positions.front(), -0.4);
+  EXPECT_EQ(g.velocities.front(), 0.0);
+  // MountainCar-v0: v ← clip(v + (a − 1) 0.001 − 0.0025 cos 3x, ±0.07), x ← clip(x + v, −1.2,
+  // 0.6), v ← 0 at the left wall; the goal is x ≥ 0.5.
+  int turns = 0;
+  for (std::size_t t = 0; t < g.actions.size(); ++t) {
+    const double x = g.positions[t];
+    double v = std::clamp(g.velocities[t] + (g.actions[t] - 1) * 0.001 - 0.0025 * std::cos(3 * x),
+                          -0.07, 0.07);
+    const double next_x = std::clamp(x + v, -1.2, 0.6);
+    if (next_x == -1.2 && v < 0) v = 0.0;
+    EXPECT_NEAR(g.positions[t + 1], next_x, 1e-12) << "step " << t;
+    EXPECT_NEAR(g.velocities[t + 1], v, 1e-12) << "step " << t;
+    EXPECT_EQ(g.positions[t + 1] >= 0.5, t + 1 == g.actions.size()) << "step " << t;
+    if (t >= 1 && g.velocities[t] * g.velocities[t + 1] < 0.0) {
+      ASSERT_LT(static_cast<std::size_t>(turns), g.turns.size());
+      EXPECT_EQ(g.turns[static_cast<std::size_t>(turns)].step, static_cast<int>(t + 1));
+      ++turns;
+    }
+  }
+  EXPECT_EQ(static_cast<std::size_t>(turns), g.turns.size());
+  EXPECT_GE(turns, 1);  // the engine cannot climb directly: it rocks at least once
+  // The start, the first turn, the end.
+  EXPECT_EQ(g.frames.size(), 3U);
+  // The learned cost-to-go of the start estimates the steps the greedy episode takes (γ = 1,
+  // −1 a step): within a third after 104 episodes of learning from those very returns.
+  const double start[2] = {g.positions.front(), 0.0};
+  const double steps = static_cast<double>(g.actions.size());
+  EXPECT_NEAR(-f.agent.max_value(start), steps, steps / 3.0);
+}
+
+TEST(LessonFaFigure102, LargerStepSizesLearnFasterAtFirst) {
+  // 4 runs of 50 episodes for alpha = 0.1/8 and 0.5/8. Over the first 50 episodes the book's
+  // Figure 10.2 has 0.5/8 far below 0.1/8 (here, over 10 runs: 285 against 568 steps); the runs'
+  // spread of a 50-episode mean is about 60 steps, so 4 runs keep the order with a wide margin.
+  const rl::lessons::FaSettings settings;
+  const std::vector<rl::lessons::AlphaCurve> curves =
+      rl::lessons::figure_10_2(settings, {0.1, 0.5}, 50, 4);
+  ASSERT_EQ(curves.size(), 2U);
+  EXPECT_LT(curves[1].first50, curves[0].first50 - 100.0);
+  for (const rl::lessons::AlphaCurve& c : curves) {
+    ASSERT_EQ(c.mean.size(), 50U);
+    EXPECT_GT(c.mean.front(), 400.0) << c.alpha;  // the optimistic first episode
+    double sum = 0.0;
+    for (const double m : c.mean) sum += m;
+    EXPECT_NEAR(c.first50, sum / 50.0, 1e-9);
+    EXPECT_DOUBLE_EQ(c.last, c.first50);  // fewer than 100 episodes: the last are all of them
+  }
+}
+
+TEST(LessonFaFigure102, SameCurvesOnOneAndTwoThreads) {
+  rl::lessons::FaSettings one;
+  one.threads = 1;
+  const rl::lessons::FaSettings two;
+  const auto a = rl::lessons::figure_10_2(one, {0.2}, 10, 3);
+  const auto b = rl::lessons::figure_10_2(two, {0.2}, 10, 3);
+  EXPECT_EQ(a[0].mean, b[0].mean);
+  // Run r of the curve is steps_per_episode on stream derive_seed(seed, 10), run r.
+  const std::vector<double> run0 =
+      rl::lessons::steps_per_episode(two, 0.2, 10, rl::derive_seed(two.seed, 10), 0);
+  const std::vector<double> run1 =
+      rl::lessons::steps_per_episode(two, 0.2, 10, rl::derive_seed(two.seed, 10), 1);
+  const std::vector<double> run2 =
+      rl::lessons::steps_per_episode(two, 0.2, 10, rl::derive_seed(two.seed, 10), 2);
+  for (std::size_t e = 0; e < 10; ++e) {
+    EXPECT_DOUBLE_EQ(a[0].mean[e], (run0[e] + run1[e] + run2[e]) / 3.0) << e;
+  }
 }
 
 }  // namespace
