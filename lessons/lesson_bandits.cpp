@@ -346,18 +346,24 @@ std::string setup_line(const Context& c, const TestbedOptions& testbed, const st
   return text;
 }
 
-// A progress bar for the runs of `experiment` while it is being computed.
-struct RunsBar {
+// A progress bar on stderr while a section's runs are computed (silent with --quick or when
+// stderr is not a terminal).
+class RunsBar {
+ public:
   RunsBar(const Context& c, const std::string& label, int runs)
-      : bar(label, runs, !c.out.quick(), c.out.style().unicode) {}
+      : bar_(label, runs, !c.out.quick(), c.out.style().unicode) {}
+  // For BanditExperiment::progress and RegretSettings::progress.
   std::function<void(int)> progress() {
     return [this](int done) {
-      bar.advance(done - shown);
-      shown = done;
+      bar_.advance(done - shown_);
+      shown_ = done;
     };
   }
-  rl::text::ProgressBar bar;
-  int shown = 0;
+  void finish() { bar_.finish(); }
+
+ private:
+  rl::text::ProgressBar bar_;
+  int shown_ = 0;
 };
 
 // --trace: the first updates of one ε-greedy agent, number by number.
@@ -718,7 +724,7 @@ int run_lesson_bandits(int argc, char** argv) {
     rl::lessons::BanditExperiment experiment = c.experiment;
     experiment.progress = bar.progress();
     const rl::lessons::ParameterStudyFigure f = rl::lessons::parameter_study_figure(experiment);
-    bar.bar.finish();
+    bar.finish();
     print_figure_2_6(c, f);
     out.pause("Figure 2.6");
   }
@@ -731,7 +737,7 @@ int run_lesson_bandits(int argc, char** argv) {
                                                                     .seed = out.seed(),
                                                                     .threads = s.threads,
                                                                     .progress = bar.progress()});
-    bar.bar.finish();
+    bar.finish();
     print_regret(c, f);
   }
   out.line();
