@@ -59,6 +59,7 @@ using rl::State;
 using rl::cli::mean_of_runs;
 using rl::cli::number;
 using rl::lessons::AlphaSweep;
+using rl::lessons::rms_error;
 using rl::lessons::WalkMethod;
 using rl::mdp::FiniteMdp;
 using rl::mdp::Values;
@@ -127,14 +128,14 @@ std::vector<double> rms_curve(const FiniteMdp& walk, const Values& truth, double
                                      .alpha = learner.alpha,
                                      .gamma = gamma,
                                      .initial_value = 0.5});
-    rms[0] = rl::lessons::rms_error(walk, td ? td0.v() : mc.v(), truth);
+    rms[0] = rms_error(walk, td ? td0.v() : mc.v(), truth);
     for (int e = 1; e < points; ++e) {
       if (td) {
         rl::tabular::run_episode(env, td0, rng);
       } else {
         rl::tabular::run_episode(env, mc, rng);
       }
-      rms[static_cast<std::size_t>(e)] = rl::lessons::rms_error(walk, td ? td0.v() : mc.v(), truth);
+      rms[static_cast<std::size_t>(e)] = rms_error(walk, td ? td0.v() : mc.v(), truth);
     }
   });
 }
@@ -146,9 +147,33 @@ double mean_rms_over_episodes(Learner& learner, rl::mdp::MdpEnvironment& env, Rn
   double sum = 0.0;
   for (int e = 0; e < episodes; ++e) {
     rl::tabular::run_episode(env, learner, rng);
-    sum += rl::lessons::rms_error(walk, learner.v(), truth);
+    sum += rms_error(walk, learner.v(), truth);
   }
   return sum / episodes;
+}
+
+// ε-greedy with respect to q*: ε/|A(s)| on every legal action, 1 − ε shared by the optimal ones.
+rl::mdp::TabularPolicy epsilon_greedy_on_optimal(const FiniteMdp& mdp, double gamma,
+                                                 double epsilon) {
+  const rl::tabular::QValueIterationResult vi =
+      rl::tabular::q_value_iteration(mdp, {.gamma = gamma, .theta = 1e-10});
+  if (!vi.converged) {
+    throw rl::InvalidOption(fmt::format(
+        "--epsilon {}: value iteration on {} did not converge with gamma = {}, so there is no "
+        "optimal policy to be epsilon-greedy about; use --epsilon 1 (the random policy) or a "
+        "gamma below 1",
+        epsilon, mdp.name(), gamma));
+  }
+  rl::mdp::TabularPolicy pi(mdp.num_states(), mdp.num_actions());
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    const std::span<const Action> legal = mdp.legal_actions(s);
+    const std::span<const Action> best = vi.optimal_actions[s];
+    for (const Action a : legal) pi.set(s, a, epsilon / static_cast<double>(legal.size()));
+    for (const Action a : best) {
+      pi.set(s, a, pi.prob(s, a) + (1.0 - epsilon) / static_cast<double>(best.size()));
+    }
+  }
+  return pi;
 }
 
 // The marks k of a table or chart: those of `marks` below `last`, then `last`.
@@ -242,8 +267,8 @@ void print_snapshots(rl::cli::Output& out, const Settings& s, double gamma) {
     table.add_row(walk.state_name(x), std::move(row));
   }
   std::vector<rl::text::Cell> rms = {0.0};
-  for (const Values& v : w.td) rms.emplace_back(rl::lessons::rms_error(walk, v, w.truth));
-  for (const Values& v : w.mc) rms.emplace_back(rl::lessons::rms_error(walk, v, w.truth));
+  for (const Values& v : w.td) rms.emplace_back(rms_error(walk, v, w.truth));
+  for (const Values& v : w.mc) rms.emplace_back(rms_error(walk, v, w.truth));
   table.add_row("RMS", std::move(rms));
   out.table(table);
   out.notice(
@@ -619,30 +644,6 @@ const rl::cli::Registrar registrar{
      .run = run_lesson_td,
      .order = 30,
      .preview = preview_td}};
-
-// ε-greedy with respect to q*: ε/|A(s)| on every legal action, 1 − ε shared by the optimal ones.
-rl::mdp::TabularPolicy epsilon_greedy_on_optimal(const FiniteMdp& mdp, double gamma,
-                                                 double epsilon) {
-  const rl::tabular::QValueIterationResult vi =
-      rl::tabular::q_value_iteration(mdp, {.gamma = gamma, .theta = 1e-10});
-  if (!vi.converged) {
-    throw rl::InvalidOption(fmt::format(
-        "--epsilon {}: value iteration on {} did not converge with gamma = {}, so there is no "
-        "optimal policy to be epsilon-greedy about; use --epsilon 1 (the random policy) or a "
-        "gamma below 1",
-        epsilon, mdp.name(), gamma));
-  }
-  rl::mdp::TabularPolicy pi(mdp.num_states(), mdp.num_actions());
-  for (State s = 0; s < mdp.num_states(); ++s) {
-    const std::span<const Action> legal = mdp.legal_actions(s);
-    const std::span<const Action> best = vi.optimal_actions[s];
-    for (const Action a : legal) pi.set(s, a, epsilon / static_cast<double>(legal.size()));
-    for (const Action a : best) {
-      pi.set(s, a, pi.prob(s, a) + (1.0 - epsilon) / static_cast<double>(best.size()));
-    }
-  }
-  return pi;
-}
 
 }  // namespace
 

@@ -132,8 +132,8 @@ struct NStepSettings {
   int runs = 100;
   int episodes = 10;
   double gamma = 1.0;
-  std::uint64_t seed = 1;  // n = ns[i] at α = alphas[a], run r: derive_seed(derive_seed(seed,
-                           // 1000 + i), a), r; the same episodes at every α of one n
+  // n = ns[i] at α = alphas[a], run r: derive_seed(derive_seed(seed, 1000 + i), a), r.
+  std::uint64_t seed = 1;
   int threads = 2;
 };
 
@@ -146,8 +146,9 @@ struct LambdaSettings {
   int runs = 100;
   int episodes = 10;
   double gamma = 1.0;
-  std::uint64_t seed = 1;  // λ = lambdas[i] at α = alphas[a], run r: derive_seed(derive_seed(seed,
-                           // 100000 + i), a), r; both trace kinds see the same episodes
+  // λ = lambdas[i] at α = alphas[a], run r: derive_seed(derive_seed(seed, 100000 + i), a), r;
+  // both trace kinds see the same episodes.
+  std::uint64_t seed = 1;
   int threads = 2;
 };
 
