@@ -5,7 +5,10 @@
 // ε = 0, every 5,000 steps, stopping at the first average ≥ 475 unless --keep-training); the
 // learning curve; the final greedy evaluation; the overestimation of Q by DQN against Double DQN;
 // with --render a few greedy steps drawn; with --compare DQN / Double DQN / Dueling / PER at equal
-// steps; --save / --load of the trained network.
+// steps; --save / --load of the trained network. Each section computes its struct
+// (lessons/lesson_dqn.hpp) and a print_ function prints it.
+#include "lessons/lesson_dqn.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -22,7 +25,6 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
-#include "core/errors.hpp"
 #include "core/rng.hpp"
 #include "deep/cartpole.hpp"
 #include "deep/dqn.hpp"
@@ -35,14 +37,176 @@
 #include "lessons/text/progress.hpp"
 #include "lessons/text/table.hpp"
 
+namespace rl::lessons {
+namespace {
+
+// Random streams of the lesson.
+enum Stream : std::uint64_t { kTrain = 0, kEval = 1000, kFinal = 2000, kRender = 3000 };
+
+constexpr double kSolved = 475.0;  // CartPole-v1 is solved at a greedy average of 475
+
+}  // namespace
+
+std::string dqn_variant_name(const deep::DqnOptions& o) {
+  std::string name = o.double_dqn ? "Double DQN" : "DQN";
+  if (o.dueling) name += " + dueling";
+  if (o.prioritized) name += " + PER";
+  if (o.n_step > 1) name += fmt::format(" + {}-step", o.n_step);
+  return name;
+}
+
+CartPoleDqnRun cartpole_dqn(const CartPoleDqnSettings& settings, const DqnWatch& watch) {
+  CartPoleDqnRun run;
+  run.name = settings.name.empty() ? dqn_variant_name(settings.agent) : settings.name;
+  Rng rng = make_rng(settings.seed, kTrain);
+  run.agent = std::make_unique<deep::Dqn>(settings.agent, rng);
+  deep::CartPole env;
+  deep::CartPole eval_env;
+  const auto start = std::chrono::steady_clock::now();
+  run.result = deep::train_dqn(*run.agent, env, eval_env, rng,
+                               {.steps = settings.steps,
+                                .eval_every = settings.eval_every,
+                                .eval_episodes = settings.eval_episodes,
+                                .eval_seed = derive_seed(settings.seed, kEval),
+                                .stop_at_return = settings.stop_at},
+                               watch ? watch(run.name, settings.steps) : deep::DqnObservers{});
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const deep::DqnEvaluation& e : run.result.evaluations)
+    run.epsilons.push_back(run.agent->epsilon_at(e.step));
+  run.first_solved = run.result.first_step_reaching(kSolved);
+  return run;
+}
+
+deep::DqnOptions with_saved_network(deep::DqnOptions options, const std::string& path) {
+  const deep::Mlp net = deep::Mlp::load(path);
+  options.layer_sizes = net.layer_sizes();
+  options.dueling = net.output_size() == 3;  // V and two advantages
+  if (options.dueling) options.layer_sizes.back() = 2;
+  return options;
+}
+
+CartPoleEvaluation cartpole_final_evaluation(const deep::Dqn& agent, int episodes,
+                                             std::uint64_t seed) {
+  deep::CartPole env;
+  Rng rng = make_rng(seed, kFinal);
+  CartPoleEvaluation e;
+  e.evaluation = deep::evaluate_greedy(agent, env, episodes, rng);
+  for (const double g : e.evaluation.returns) e.full_episodes += g >= 500.0 ? 1 : 0;
+  return e;
+}
+
+CartPoleGreedySteps cartpole_greedy_steps(const deep::Dqn& agent, int steps, std::uint64_t seed,
+                                          bool ascii) {
+  deep::CartPole env;
+  Rng rng = make_rng(seed, kRender);
+  std::span<const double> obs = env.reset(rng);
+  CartPoleGreedySteps g;
+  for (int t = 0; t <= steps; ++t) {
+    const int a = agent.greedy(obs);
+    const Eigen::VectorXd& q = agent.q_values(obs);
+    g.frames.push_back({.picture = env.render(ascii),
+                        .q_left = q(0),
+                        .q_right = q(1),
+                        .action = a,
+                        .action_name = env.action_name(a)});
+    if (t == steps) break;
+    const deep::ControlStep s = env.step(a, rng);
+    if (s.terminated || s.truncated) {
+      g.ended = true;
+      g.terminated = s.terminated;
+      g.length = env.elapsed_steps();
+      break;
+    }
+    obs = s.observation;
+  }
+  return g;
+}
+
+std::vector<OverestimationLearner> overestimation_figure(const OverestimationSettings& settings,
+                                                         const DqnWatch& watch) {
+  std::vector<OverestimationLearner> learners;
+  for (const bool double_dqn : {false, true}) {
+    deep::DqnOptions agent = settings.agent;
+    agent.double_dqn = double_dqn;
+    agent.dueling = false;
+    agent.prioritized = false;
+    OverestimationLearner l{.run = cartpole_dqn({.name = double_dqn ? "Double DQN" : "DQN",
+                                                 .agent = agent,
+                                                 .steps = settings.steps,
+                                                 .eval_every = settings.eval_every,
+                                                 .eval_episodes = settings.eval_episodes,
+                                                 .stop_at = std::numeric_limits<double>::infinity(),
+                                                 .seed = settings.seed},
+                                                watch)};
+    double sum_q = 0.0;
+    double sum_g = 0.0;
+    for (const deep::DqnEvaluation& e : l.run.result.evaluations) {
+      if (3 * e.step < settings.steps) continue;  // Q is still climbing from 0
+      sum_q += e.mean_start_q;
+      sum_g += e.mean_discounted_return;
+      ++l.checkpoints;
+    }
+    if (l.checkpoints > 0) {
+      l.mean_start_q = sum_q / l.checkpoints;
+      l.mean_return = sum_g / l.checkpoints;
+    }
+    learners.push_back(std::move(l));
+  }
+  return learners;
+}
+
+std::vector<DqnVariant> dqn_variants(const deep::DqnOptions& base) {
+  struct Choice {
+    const char* name;
+    bool double_dqn, dueling, per;
+  };
+  std::vector<DqnVariant> variants;
+  for (const Choice c :
+       {Choice{"DQN", false, false, false}, Choice{"Double DQN", true, false, false},
+        Choice{"Dueling DQN", false, true, false}, Choice{"DQN + PER", false, false, true}}) {
+    DqnVariant v{.name = c.name, .agent = base};
+    v.agent.double_dqn = c.double_dqn;
+    v.agent.dueling = c.dueling;
+    v.agent.prioritized = c.per;
+    variants.push_back(std::move(v));
+  }
+  return variants;
+}
+
+std::vector<DqnComparisonRow> dqn_comparison(const DqnComparisonSettings& settings,
+                                             const DqnWatch& watch) {
+  std::vector<DqnComparisonRow> rows;
+  for (const DqnVariant& v : settings.variants) {
+    DqnComparisonRow row{.run = cartpole_dqn({.name = v.name,
+                                              .agent = v.agent,
+                                              .steps = settings.steps,
+                                              .eval_every = settings.eval_every,
+                                              .eval_episodes = settings.eval_episodes,
+                                              .stop_at = std::numeric_limits<double>::infinity(),
+                                              .seed = settings.seed},
+                                             watch)};
+    for (const deep::DqnEvaluation& e : row.run.result.evaluations)
+      row.best = std::max(row.best, e.mean_return);
+    if (!row.run.result.evaluations.empty())
+      row.last = row.run.result.evaluations.back().mean_return;
+    row.final_return =
+        cartpole_final_evaluation(*row.run.agent, settings.final_episodes, settings.seed)
+            .evaluation.mean_return;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace rl::lessons
+
 namespace {
 
 using rl::Rng;
+using rl::cli::number;
 using rl::deep::CartPole;
-using rl::deep::Dqn;
 using rl::deep::DqnEvaluation;
 using rl::deep::DqnOptions;
-using rl::deep::DqnTrainingResult;
+using rl::lessons::CartPoleDqnRun;
 
 struct Settings {
   int steps = 100000;
@@ -65,11 +229,6 @@ struct Settings {
   std::string load;
 };
 
-// Random streams of the lesson.
-enum Stream : std::uint64_t { kTrain = 0, kEval = 1000, kFinal = 2000, kRender = 3000 };
-
-using rl::cli::number;
-
 // The agent's options from the flags (the defaults are DqnOptions' own, tuned for CartPole).
 DqnOptions agent_options(const Settings& s, long long total_steps, bool quick) {
   DqnOptions o;
@@ -87,72 +246,53 @@ DqnOptions agent_options(const Settings& s, long long total_steps, bool quick) {
   return o;
 }
 
-std::string variant_name(const DqnOptions& o) {
-  std::string name = o.double_dqn ? "Double DQN" : "DQN";
-  if (o.dueling) name += " + dueling";
-  if (o.prioritized) name += " + PER";
-  if (o.n_step > 1) name += fmt::format(" + {}-step", o.n_step);
-  return name;
-}
+// Watches each training run: a progress bar on a terminal (not with --quick) and with --trace one
+// line per update.
+class Watch {
+ public:
+  explicit Watch(rl::cli::Output& out) : out_(out) {}
+  rl::deep::DqnObservers operator()(const std::string& run, long long steps) {
+    bar_.reset();  // the previous run's bar ends its line first
+    bar_ = std::make_unique<rl::text::ProgressBar>(run, steps, !out_.quick(), out_.style().unicode);
+    return {.on_step =
+                [this](const rl::deep::DqnStepInfo& i) {
+                  if (i.step % 100 == 0) bar_->advance(100);
+                  const rl::deep::DqnUpdate& u = *i.update;
+                  if (out_.trace() && u.trained) {
+                    out_.line(fmt::format(
+                        "  step {:>6}  a {}  r {:g}  loss {:.5f}  mean Q {:7.3f}  mean y {:7.3f}"
+                        "  |grad| {:.4f}  epsilon {:.3f}{}",
+                        i.step, i.action, i.reward, u.loss, u.mean_q, u.mean_target, u.grad_norm,
+                        u.epsilon, u.target_updated ? "  target <- online" : ""));
+                  }
+                },
+            .on_episode = {},
+            .on_evaluation = {}};
+  }
+  void finish() { bar_.reset(); }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-struct Run {
-  DqnTrainingResult result;
-  double seconds = 0.0;
+ private:
+  rl::cli::Output& out_;
+  std::unique_ptr<rl::text::ProgressBar> bar_;
 };
-
-// Trains `agent` on CartPole with greedy checkpoints; a progress bar on a TTY unless quiet.
-Run train(rl::cli::Output& out, Dqn& agent, Rng& rng, long long steps, int eval_every,
-          int eval_episodes, double stop_at, const std::string& label, bool bar) {
-  CartPole env;
-  CartPole eval_env;
-  rl::text::ProgressBar progress(label, steps, bar && !out.quick(), out.style().unicode);
-  Run run;
-  const auto t0 = std::chrono::steady_clock::now();
-  // With --trace, one line per update.
-  auto on_step = [&](const rl::deep::DqnStepInfo& i) {
-    if (i.step % 100 == 0) progress.advance(100);
-    const rl::deep::DqnUpdate& u = *i.update;
-    if (out.trace() && u.trained) {
-      out.line(
-          fmt::format("  step {:>6}  a {}  r {:g}  loss {:.5f}  mean Q {:7.3f}  mean y {:7.3f}"
-                      "  |grad| {:.4f}  epsilon {:.3f}{}",
-                      i.step, i.action, i.reward, u.loss, u.mean_q, u.mean_target, u.grad_norm,
-                      u.epsilon, u.target_updated ? "  target <- online" : ""));
-    }
-  };
-  const rl::deep::DqnTrainingOptions options{.steps = steps,
-                                             .eval_every = eval_every,
-                                             .eval_episodes = eval_episodes,
-                                             .eval_seed = rl::derive_seed(out.seed(), kEval),
-                                             .stop_at_return = stop_at};
-  run.result = rl::deep::train_dqn(agent, env, eval_env, rng, options,
-                                   {.on_step = on_step, .on_episode = {}, .on_evaluation = {}});
-  run.seconds = seconds_since(t0);
-  progress.finish();
-  return run;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Training, learning curve, final evaluation
 
-void print_checkpoints(rl::cli::Output& out, const DqnTrainingResult& r, const Dqn& agent,
-                       int eval_episodes) {
+void print_checkpoints(rl::cli::Output& out, const CartPoleDqnRun& run, int eval_episodes) {
   rl::text::Table t;
   t.title = fmt::format("Greedy checkpoints ({} episodes, epsilon = 0)", eval_episodes);
   t.columns = {"step", "epsilon", "mean return", "min", "max", "max Q(s0)", "disc. return"};
   t.precision = {0, 3, 1, 0, 0, 1, 1};
-  for (const DqnEvaluation& e : r.evaluations) {
-    t.add_row({static_cast<double>(e.step), agent.epsilon_at(e.step), e.mean_return, e.min_return,
+  for (std::size_t k = 0; k < run.result.evaluations.size(); ++k) {
+    const DqnEvaluation& e = run.result.evaluations[k];
+    t.add_row({static_cast<double>(e.step), run.epsilons[k], e.mean_return, e.min_return,
                e.max_return, e.mean_start_q, e.mean_discounted_return});
   }
   out.table(t);
 }
 
-void print_learning_curve(rl::cli::Output& out, const DqnTrainingResult& r) {
+void print_learning_curve(rl::cli::Output& out, const rl::deep::DqnTrainingResult& r) {
   std::vector<double> x;
   for (const long long end : r.episode_ends) x.push_back(static_cast<double>(end));
   std::vector<double> eval_x;
@@ -174,12 +314,24 @@ void print_learning_curve(rl::cli::Output& out, const DqnTrainingResult& r) {
        .y_max = 500.0});
 }
 
-void print_final(rl::cli::Output& out, const Dqn& agent, int episodes) {
-  CartPole env;
-  Rng rng = rl::make_rng(out.seed(), kFinal);
-  const DqnEvaluation e = rl::deep::evaluate_greedy(agent, env, episodes, rng);
-  int full = 0;
-  for (const double g : e.returns) full += g >= 500.0 ? 1 : 0;
+void print_training(rl::cli::Output& out, const CartPoleDqnRun& run, int eval_episodes) {
+  const rl::deep::DqnTrainingResult& r = run.result;
+  print_checkpoints(out, run, eval_episodes);
+  print_learning_curve(out, r);
+  out.line(
+      fmt::format("  {} steps, {} episodes in {:.1f} s ({:.0f} steps/s including the "
+                  "checkpoints)",
+                  r.steps, r.episodes, run.seconds, r.steps / std::max(run.seconds, 1e-9)));
+  out.line(
+      run.first_solved > 0
+          ? fmt::format("  the greedy policy first averaged >= 475 at step {}", run.first_solved)
+          : std::string("  no checkpoint averaged >= 475"));
+  out.line();
+}
+
+void print_final(rl::cli::Output& out, const rl::lessons::CartPoleEvaluation& final_evaluation) {
+  const DqnEvaluation& e = final_evaluation.evaluation;
+  const std::size_t episodes = e.returns.size();
   out.line(
       fmt::format("  final greedy evaluation, {} new episodes (epsilon = 0): mean {:.1f}, "
                   "min {:.0f}, max {:.0f}",
@@ -187,48 +339,38 @@ void print_final(rl::cli::Output& out, const Dqn& agent, int episodes) {
   out.line(
       fmt::format("  {} of {} episodes reach the 500-step time limit; solved means a mean "
                   "of at least 475",
-                  full, episodes));
+                  final_evaluation.full_episodes, episodes));
   out.line();
 }
 
 // ---------------------------------------------------------------------------------------------
 // --render: a few greedy steps
 
-void print_render(rl::cli::Output& out, const Dqn& agent, int steps) {
-  CartPole env;
-  Rng rng = rl::make_rng(out.seed(), kRender);
-  std::span<const double> obs = env.reset(rng);
-  const bool ascii = !out.style().unicode;
+void print_render(rl::cli::Output& out, const rl::lessons::CartPoleGreedySteps& g, int steps) {
   // On a terminal the frames replace each other; otherwise (a file, a pipe) every 10th frame is
   // printed below the previous one.
   const bool animate = isatty(STDOUT_FILENO) == 1 && !out.quick();
   out.heading("A few greedy steps",
               fmt::format("{} steps of the greedy policy from a random start", steps));
   int lines = 0;
-  for (int t = 0; t <= steps; ++t) {
-    const int a = agent.greedy(obs);
-    const Eigen::VectorXd& q = agent.q_values(obs);
+  for (std::size_t t = 0; t < g.frames.size(); ++t) {
+    const rl::lessons::CartPoleFrame& f = g.frames[t];
     const std::string frame =
-        env.render(ascii) + fmt::format("  Q(s, left) = {:.2f}   Q(s, right) = {:.2f}   -> {}\n",
-                                        q(0), q(1), env.action_name(a));
+        f.picture + fmt::format("  Q(s, left) = {:.2f}   Q(s, right) = {:.2f}   -> {}\n", f.q_left,
+                                f.q_right, f.action_name);
     if (animate) {
       if (lines > 0) out.print(fmt::format("\x1b[{}A", lines));
       out.print(frame);
       lines = static_cast<int>(std::count(frame.begin(), frame.end(), '\n'));
       std::this_thread::sleep_for(std::chrono::milliseconds(40));
-    } else if (t % 10 == 0 || t == steps) {
+    } else if (t % 10 == 0 || t == static_cast<std::size_t>(steps)) {
       out.print(frame);
       out.line();
     }
-    if (t == steps) break;
-    const rl::deep::ControlStep s = env.step(a, rng);
-    if (s.terminated || s.truncated) {
-      out.line(fmt::format("  the episode ended after {} steps{}", env.elapsed_steps(),
-                           s.terminated ? " (the pole fell or the cart left the track)" : ""));
-      break;
-    }
-    obs = s.observation;
   }
+  if (g.ended)
+    out.line(fmt::format("  the episode ended after {} steps{}", g.length,
+                         g.terminated ? " (the pole fell or the cart left the track)" : ""));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -245,41 +387,32 @@ void print_overestimation(rl::cli::Output& out, const Settings& s) {
                           steps, every, episodes, number(s.gamma)));
   out.formula("DQN:    y = r + gamma max_a Q(s', a; theta-)");
   out.formula("Double: y = r + gamma Q(s', argmax_a Q(s', a; theta); theta-)");
+  Watch watch(out);
+  const std::vector<rl::lessons::OverestimationLearner> learners =
+      rl::lessons::overestimation_figure({.agent = agent_options(s, steps, out.quick()),
+                                          .steps = steps,
+                                          .eval_every = every,
+                                          .eval_episodes = episodes,
+                                          .seed = out.seed()},
+                                         std::ref(watch));
+  watch.finish();
   std::vector<rl::text::Series> series;
   rl::text::Table t;
   t.title = "Mean over checkpoints after the first third of training";
   t.columns = {"max Q(s0)", "disc. return", "Q - return"};
   t.precision = {1, 1, 1};
-  std::vector<std::pair<double, double>> means;  // (max Q(s0), return) of each learner
-  for (const bool double_dqn : {false, true}) {
-    Settings v = s;
-    v.double_dqn = double_dqn;
-    v.dueling = false;
-    v.per = false;
-    Rng rng = rl::make_rng(out.seed(), kTrain);
-    Dqn agent(agent_options(v, steps, out.quick()), rng);
-    const std::string name = double_dqn ? "Double DQN" : "DQN";
-    const Run run = train(out, agent, rng, steps, every, episodes,
-                          std::numeric_limits<double>::infinity(), name, true);
+  t.row_label_header = "learner";
+  for (const rl::lessons::OverestimationLearner& l : learners) {
     std::vector<double> x, q, g;
-    double sum_q = 0.0, sum_g = 0.0;
-    int count = 0;
-    for (const DqnEvaluation& e : run.result.evaluations) {
+    for (const DqnEvaluation& e : l.run.result.evaluations) {
       x.push_back(static_cast<double>(e.step));
       q.push_back(e.mean_start_q);
       g.push_back(e.mean_discounted_return);
-      if (3 * e.step >= steps) {
-        sum_q += e.mean_start_q;
-        sum_g += e.mean_discounted_return;
-        ++count;
-      }
     }
-    series.push_back({.name = name + " max Q(s0)", .y = q, .x = x});
-    series.push_back({.name = name + " return", .y = g, .x = x});
-    if (count > 0) {
-      t.add_row(name, {sum_q / count, sum_g / count, (sum_q - sum_g) / count});
-      means.emplace_back(sum_q / count, sum_g / count);
-    }
+    series.push_back({.name = l.run.name + " max Q(s0)", .y = q, .x = x});
+    series.push_back({.name = l.run.name + " return", .y = g, .x = x});
+    if (l.checkpoints > 0)
+      t.add_row(l.run.name, {l.mean_start_q, l.mean_return, l.mean_start_q - l.mean_return});
   }
   const double horizon = 1.0 / (1.0 - std::min(s.gamma, 0.999999));
   out.chart(series, {.title = "Estimated value of the start state against the return obtained",
@@ -287,14 +420,15 @@ void print_overestimation(rl::cli::Output& out, const Settings& s) {
                      .y_label = "value",
                      .width = 96,
                      .height = 16});
-  t.row_label_header = "learner";
   out.table(t);
-  if (means.size() == 2) {
+  if (learners[0].checkpoints > 0 && learners[1].checkpoints > 0) {
+    const rl::lessons::OverestimationLearner& dqn = learners[0];
+    const rl::lessons::OverestimationLearner& dbl = learners[1];
     out.line(
         fmt::format("  DQN minus Double DQN: estimate {:+.1f}, return obtained {:+.1f}, "
                     "estimate - return {:+.1f}",
-                    means[0].first - means[1].first, means[0].second - means[1].second,
-                    (means[0].first - means[0].second) - (means[1].first - means[1].second)));
+                    dqn.mean_start_q - dbl.mean_start_q, dqn.mean_return - dbl.mean_return,
+                    (dqn.mean_start_q - dqn.mean_return) - (dbl.mean_start_q - dbl.mean_return)));
     out.line();
   }
   out.notice(fmt::format(
@@ -321,38 +455,26 @@ void print_compare(rl::cli::Output& out, const Settings& s) {
       fmt::format("each trained {} steps from the same seed; greedy checkpoints of {} episodes "
                   "every {} steps",
                   steps, episodes, every));
+  Watch watch(out);
+  const std::vector<rl::lessons::DqnComparisonRow> rows = rl::lessons::dqn_comparison(
+      {.variants = rl::lessons::dqn_variants(agent_options(s, steps, out.quick())),
+       .steps = steps,
+       .eval_every = every,
+       .eval_episodes = episodes,
+       .final_episodes = out.quick() ? 5 : 100,
+       .seed = out.seed()},
+      std::ref(watch));
+  watch.finish();
   rl::text::Table t;
   t.title = "Comparison (one seed: DQN's results vary a lot between seeds)";
   t.row_label_header = "learner";
   t.columns = {"first >= 475", "best checkpoint", "last checkpoint", "final greedy", "seconds"};
   t.precision = {0, 1, 1, 1, 1};
-  struct Variant {
-    const char* name;
-    bool double_dqn, dueling, per;
-  };
-  for (const Variant v :
-       {Variant{"DQN", false, false, false}, Variant{"Double DQN", true, false, false},
-        Variant{"Dueling DQN", false, true, false}, Variant{"DQN + PER", false, false, true}}) {
-    Settings vs = s;
-    vs.double_dqn = v.double_dqn;
-    vs.dueling = v.dueling;
-    vs.per = v.per;
-    Rng rng = rl::make_rng(out.seed(), kTrain);
-    Dqn agent(agent_options(vs, steps, out.quick()), rng);
-    const Run run = train(out, agent, rng, steps, every, episodes,
-                          std::numeric_limits<double>::infinity(), v.name, true);
-    double best = 0.0;
-    for (const DqnEvaluation& e : run.result.evaluations) best = std::max(best, e.mean_return);
-    const double last =
-        run.result.evaluations.empty() ? 0.0 : run.result.evaluations.back().mean_return;
-    CartPole env;
-    Rng final_rng = rl::make_rng(out.seed(), kFinal);
-    const double final_return =
-        rl::deep::evaluate_greedy(agent, env, out.quick() ? 5 : 100, final_rng).mean_return;
-    const long long first = run.result.first_step_reaching(475.0);
-    t.add_row(v.name, {first > 0 ? rl::text::Cell(static_cast<double>(first))
-                                 : rl::text::Cell(std::string("never")),
-                       best, last, final_return, run.seconds});
+  for (const rl::lessons::DqnComparisonRow& r : rows) {
+    t.add_row(r.run.name,
+              {r.run.first_solved > 0 ? rl::text::Cell(static_cast<double>(r.run.first_solved))
+                                      : rl::text::Cell(std::string("never")),
+               r.best, r.last, r.final_return, r.run.seconds});
   }
   out.table(t);
   out.notice(
@@ -367,7 +489,6 @@ void print_compare(rl::cli::Output& out, const Settings& s) {
 }
 
 // ---------------------------------------------------------------------------------------------
-
 int run_lesson_dqn(int argc, char** argv) {
   rl::cli::LessonApp app("lesson-dqn",
                          "Deep Q-networks on CartPole-v1: experience replay, a target network, "
@@ -405,15 +526,11 @@ int run_lesson_dqn(int argc, char** argv) {
   const int eval_every = out.quick() ? 200 : s.eval_every;
   const int eval_episodes = out.quick() ? 5 : s.eval_episodes;
   DqnOptions options = agent_options(s, steps, out.quick());
-  Rng rng = rl::make_rng(out.seed(), kTrain);
 
   // A loaded network decides the architecture: one output more than actions is a dueling head.
   if (!s.load.empty()) {
     try {
-      const rl::deep::Mlp net = rl::deep::Mlp::load(s.load);
-      options.layer_sizes = net.layer_sizes();
-      options.dueling = net.output_size() == 3;
-      if (options.dueling) options.layer_sizes.back() = 2;
+      options = rl::lessons::with_saved_network(options, s.load);
     } catch (const std::exception& e) {
       fmt::print(stderr, "lesson-dqn: --load: {}\n", e.what());
       return 2;
@@ -426,7 +543,6 @@ int run_lesson_dqn(int argc, char** argv) {
       return 2;
     }
   }
-  Dqn agent(options, rng);
 
   const std::string network =
       options.dueling
@@ -441,7 +557,7 @@ int run_lesson_dqn(int argc, char** argv) {
                   "average of 475\n{}, network {}, Adam lr {}, gamma {}\nbatch {}, replay {}, "
                   "target network copied every {} steps,\nepsilon {} -> {} over the first {}% of "
                   "{} steps, Huber loss, gradients clipped at norm {}",
-                  variant_name(options), network, number(options.learning_rate),
+                  rl::lessons::dqn_variant_name(options), network, number(options.learning_rate),
                   number(options.gamma), options.batch_size, options.buffer_size,
                   options.target_update_interval, number(options.epsilon_start),
                   number(options.epsilon_end), number(100 * options.exploration_fraction), steps,
@@ -453,39 +569,48 @@ int run_lesson_dqn(int argc, char** argv) {
       "L(theta) = mean_j w_j huber(Q(s_j, a_j; theta) - y_j)      theta- <- theta every C "
       "steps");
 
+  std::unique_ptr<rl::deep::Dqn> agent;
   if (!s.load.empty()) {
-    agent.load(s.load);
+    Rng rng = rl::make_rng(out.seed(), rl::lessons::kTrain);
+    agent = std::make_unique<rl::deep::Dqn>(options, rng);
+    agent->load(s.load);
     out.line(fmt::format("  loaded the network from {} (no training)", s.load));
     out.line();
   } else {
-    const double stop_at = s.keep_training ? std::numeric_limits<double>::infinity() : 475.0;
-    const Run run =
-        train(out, agent, rng, steps, eval_every, eval_episodes, stop_at, "training", true);
-    const DqnTrainingResult& r = run.result;
-    print_checkpoints(out, r, agent, eval_episodes);
-    print_learning_curve(out, r);
-    const long long first = r.first_step_reaching(475.0);
-    out.line(
-        fmt::format("  {} steps, {} episodes in {:.1f} s ({:.0f} steps/s including the "
-                    "checkpoints)",
-                    r.steps, r.episodes, run.seconds, r.steps / std::max(run.seconds, 1e-9)));
-    out.line(first > 0 ? fmt::format("  the greedy policy first averaged >= 475 at step {}", first)
-                       : std::string("  no checkpoint averaged >= 475"));
-    out.line();
+    Watch watch(out);
+    CartPoleDqnRun run = rl::lessons::cartpole_dqn(
+        {.name = "training",
+         .agent = options,
+         .steps = steps,
+         .eval_every = eval_every,
+         .eval_episodes = eval_episodes,
+         .stop_at = s.keep_training ? std::numeric_limits<double>::infinity() : 475.0,
+         .seed = out.seed()},
+        std::ref(watch));
+    watch.finish();
+    print_training(out, run, eval_episodes);
+    agent = std::move(run.agent);
     if (!s.save.empty()) {
-      agent.save(s.save);
+      agent->save(s.save);
       out.line(fmt::format("  saved the online network to {}", s.save));
       out.line();
     }
   }
-  print_final(out, agent, out.quick() ? 5 : 100);
+  print_final(out,
+              rl::lessons::cartpole_final_evaluation(*agent, out.quick() ? 5 : 100, out.seed()));
   out.notice(
       "at first the agent acts at random (epsilon = 1) and episodes last about 20 steps; as "
       "epsilon falls and Q improves they get longer. The greedy checkpoints jump around even late "
       "in training: the network keeps changing, and a small change in Q can flip the action in "
       "states the policy rarely visits. Only terminated stops the bootstrap: an episode cut at "
       "500 steps is truncated, and its last state is still worth about 1/(1-gamma).");
-  if (s.render) print_render(out, agent, out.quick() ? 5 : s.render_steps);
+  if (s.render) {
+    const int render_steps = out.quick() ? 5 : s.render_steps;
+    print_render(
+        out,
+        rl::lessons::cartpole_greedy_steps(*agent, render_steps, out.seed(), !out.style().unicode),
+        render_steps);
+  }
   out.pause("training");
   if (s.load.empty()) print_overestimation(out, s);
   if (s.compare) print_compare(out, s);
@@ -496,7 +621,7 @@ int run_lesson_dqn(int argc, char** argv) {
 // episodes last, the baseline that the lesson's DQN improves on.
 void preview_dqn(rl::cli::Output& out) {
   CartPole env;
-  Rng rng = rl::make_rng(out.seed(), kRender);
+  Rng rng = rl::make_rng(out.seed(), rl::lessons::kRender);
   const int episodes = 100;
   long long total = 0;
   std::string last_frame;
