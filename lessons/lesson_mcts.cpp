@@ -578,7 +578,8 @@ GridPlan plan_grid(const mdp::FiniteMdp& mdp, const GridPlanSettings& settings) 
     if (dist[next] + 1 == dist[static_cast<std::size_t>(s)]) ++plan.optimal;
   }
   // Acting: plan, take the action, plan again from where it leads.
-  for (State t = 0; t < mdp.num_states(); ++t) {
+  plan.start = settings.start;
+  for (State t = 0; settings.start < 0 && t < mdp.num_states(); ++t) {
     if (mdp.start_distribution()[t] > 0) plan.start = t;
   }
   State s = plan.start;

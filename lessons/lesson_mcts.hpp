@@ -124,6 +124,7 @@ struct GridPlanSettings {
   double c = 10.0;  // in the units of the returns
   int iterations = 1000;
   int max_depth = 60;      // tree and rollout steps below the root
+  State start = -1;        // where acting starts (-1: the last state of the start distribution)
   std::uint64_t seed = 1;  // the planning draws from make_rng(seed, stream)
   std::uint64_t stream = 4;
 };
@@ -132,11 +133,11 @@ struct GridPlan {
   std::vector<Action> first_action;  // planned in each state (-1 for terminal states)
   int states = 0;                    // non-terminal states planned
   int optimal = 0;                   // of those, the first action is on a shortest path
-  State start = 0;                   // the last state of the start distribution
+  State start = 0;                   // where acting started
   int steps_from_start = 0;          // acting by planning at every step, start to terminal
 };
 
-// Plans the first action in every state with one search each, then acts from `start` by
+// Plans the first action in every state with one search each, then acts from the start by
 // planning again at every step (at most 200 steps).
 GridPlan plan_grid(const mdp::FiniteMdp& mdp, const GridPlanSettings& settings);
 
