@@ -172,23 +172,22 @@ RegretFigure regret_figure(const RegretSettings& s) {
   std::erase_if(ns, [&](int n) { return n < 1 || static_cast<long long>(n) * k > horizon; });
   if (ns.empty()) ns.push_back(1);  // so many arms that even N = 1 does not fit in T
 
-  std::vector<Agent> agents = {EpsilonGreedy(k, {.epsilon = 1.0})};
-  f.labels = {"uniform"};
-  f.theory = {"T"};
+  std::vector<Agent> agents;
+  const auto add = [&](Agent agent, std::string label, std::string theory) {
+    agents.push_back(std::move(agent));
+    f.labels.push_back(std::move(label));
+    f.theory.push_back(std::move(theory));
+  };
+  add(EpsilonGreedy(k, {.epsilon = 1.0}), "uniform", "T");
   for (int n : ns) {
-    agents.push_back(ExploreFirst(k, {.pulls_per_arm = n}));
-    f.labels.push_back(fmt::format("explore-first N={}{}", n, n == tuned ? " (tuned)" : ""));
-    f.theory.push_back(n == tuned ? "O(T^(2/3) (K ln T)^(1/3))" : "T if it commits wrongly");
+    add(ExploreFirst(k, {.pulls_per_arm = n}),
+        fmt::format("explore-first N={}{}", n, n == tuned ? " (tuned)" : ""),
+        n == tuned ? "O(T^(2/3) (K ln T)^(1/3))" : "T if it commits wrongly");
   }
-  agents.push_back(EpsilonGreedy(k, {.epsilon = 0.1}));
-  f.labels.push_back("ε = 0.1");
-  f.theory.push_back("T");
-  agents.push_back(EpsilonGreedy(k, {.epsilon = 1.0, .schedule = EpsilonDecay::CourseNotes}));
-  f.labels.push_back("ε_t = (K ln t / t)^(1/3)");
-  f.theory.push_back("O(T^(2/3) (K ln T)^(1/3))");
-  agents.push_back(Ucb::ucb1(k));
-  f.labels.push_back("UCB1");
-  f.theory.push_back("ln T");
+  add(EpsilonGreedy(k, {.epsilon = 0.1}), "ε = 0.1", "T");
+  add(EpsilonGreedy(k, {.epsilon = 1.0, .schedule = EpsilonDecay::CourseNotes}),
+      "ε_t = (K ln t / t)^(1/3)", "O(T^(2/3) (K ln T)^(1/3))");
+  add(Ucb::ucb1(k), "UCB1", "ln T");
 
   f.result = run_experiment(f.coins, agents,
                             {.runs = s.runs,
