@@ -152,6 +152,28 @@ double mean_rms_over_episodes(Learner& learner, rl::mdp::MdpEnvironment& env, Rn
   return sum / episodes;
 }
 
+// Figures 7.2 and 12.6 on the 19-state walk: for each α of `alphas`, the mean over `runs` runs
+// of the mean RMS over the first `episodes` episodes of make(states, α), against v_π for γ.
+// Run r at alphas[a] draws from derive_seed(stream, a), r.
+template <class Learner>
+std::vector<double> mean_rms_at_each_alpha(
+    const std::vector<double>& alphas, double gamma, int episodes, int runs, int threads,
+    std::uint64_t stream, const std::function<Learner(int states, double alpha)>& make) {
+  const FiniteMdp walk19 = rl::mdp::random_walk_19();
+  const Values truth = walk_values(walk19, gamma);
+  const int num_alphas = static_cast<int>(alphas.size());
+  return mean_of_runs(runs, num_alphas, threads, [&](int r, std::vector<double>& res) {
+    rl::mdp::MdpEnvironment env(walk19);
+    for (int a = 0; a < num_alphas; ++a) {
+      Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
+                             static_cast<std::uint64_t>(r));
+      Learner learner = make(walk19.num_states(), alphas[static_cast<std::size_t>(a)]);
+      res[static_cast<std::size_t>(a)] =
+          mean_rms_over_episodes(learner, env, rng, walk19, truth, episodes);
+    }
+  });
+}
+
 // ε-greedy with respect to q*: ε/|A(s)| on every legal action, 1 − ε shared by the optimal ones.
 rl::mdp::TabularPolicy epsilon_greedy_on_optimal(const FiniteMdp& mdp, double gamma,
                                                  double epsilon) {
@@ -771,27 +793,13 @@ std::pair<double, double> AlphaSweep::best(std::size_t c) const {
 }
 
 AlphaSweep n_step_figure(const NStepSettings& settings) {
-  const FiniteMdp walk19 = rl::mdp::random_walk_19();
-  const Values truth = walk_values(walk19, settings.gamma);
-  const int n_states = walk19.num_states();
-  const int num_alphas = static_cast<int>(settings.alphas.size());
   AlphaSweep sweep{.names = {}, .alphas = settings.alphas, .rms = {}};
   for (std::size_t i = 0; i < settings.ns.size(); ++i) {
     const int n = settings.ns[i];
-    const std::uint64_t stream = rl::derive_seed(settings.seed, kNStep + i);
-    sweep.rms.push_back(mean_of_runs(
-        settings.runs, num_alphas, settings.threads, [&](int r, std::vector<double>& res) {
-          rl::mdp::MdpEnvironment env(walk19);
-          for (int a = 0; a < num_alphas; ++a) {
-            Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
-                                   static_cast<std::uint64_t>(r));
-            rl::tabular::NStepTd td(n_states,
-                                    {.n = n,
-                                     .alpha = settings.alphas[static_cast<std::size_t>(a)],
-                                     .gamma = settings.gamma});
-            res[static_cast<std::size_t>(a)] =
-                mean_rms_over_episodes(td, env, rng, walk19, truth, settings.episodes);
-          }
+    sweep.rms.push_back(mean_rms_at_each_alpha<rl::tabular::NStepTd>(
+        settings.alphas, settings.gamma, settings.episodes, settings.runs, settings.threads,
+        rl::derive_seed(settings.seed, kNStep + i), [&](int states, double alpha) {
+          return rl::tabular::NStepTd(states, {.n = n, .alpha = alpha, .gamma = settings.gamma});
         }));
     sweep.names.push_back(fmt::format("n={}", n));
   }
@@ -799,40 +807,24 @@ AlphaSweep n_step_figure(const NStepSettings& settings) {
 }
 
 LambdaFigure td_lambda_figure(const LambdaSettings& settings) {
-  const FiniteMdp walk19 = rl::mdp::random_walk_19();
-  const Values truth = walk_values(walk19, settings.gamma);
-  const int n_states = walk19.num_states();
-  const int num_alphas = static_cast<int>(settings.alphas.size());
   LambdaFigure f;
-  f.accumulating.alphas = settings.alphas;
-  f.replacing.alphas = settings.alphas;
-  for (std::size_t i = 0; i < settings.lambdas.size(); ++i) {
-    const std::uint64_t stream = rl::derive_seed(settings.seed, kLambda + i);
-    // Per run: the RMS of every α with accumulating traces, then with replacing traces. Both
-    // kinds see the same episodes (the walk does not depend on the learner).
-    const std::vector<double> both = mean_of_runs(
-        settings.runs, 2 * num_alphas, settings.threads, [&](int r, std::vector<double>& res) {
-          rl::mdp::MdpEnvironment env(walk19);
-          for (int k = 0; k < 2; ++k) {
-            for (int a = 0; a < num_alphas; ++a) {
-              Rng rng = rl::make_rng(rl::derive_seed(stream, static_cast<std::uint64_t>(a)),
-                                     static_cast<std::uint64_t>(r));
-              rl::tabular::TdLambda td(n_states,
-                                       {.lambda = settings.lambdas[i],
-                                        .alpha = settings.alphas[static_cast<std::size_t>(a)],
-                                        .gamma = settings.gamma,
-                                        .traces = k == 0 ? rl::tabular::TraceKind::Accumulating
-                                                         : rl::tabular::TraceKind::Replacing});
-              res[static_cast<std::size_t>(k * num_alphas + a)] =
-                  mean_rms_over_episodes(td, env, rng, walk19, truth, settings.episodes);
-            }
-          }
-        });
-    const std::string name = fmt::format("l={}", number(settings.lambdas[i]));
-    f.accumulating.names.push_back(name);
-    f.accumulating.rms.emplace_back(both.begin(), both.begin() + num_alphas);
-    f.replacing.names.push_back(name);
-    f.replacing.rms.emplace_back(both.begin() + num_alphas, both.end());
+  for (AlphaSweep* sweep : {&f.accumulating, &f.replacing}) {
+    const rl::tabular::TraceKind traces = sweep == &f.accumulating
+                                              ? rl::tabular::TraceKind::Accumulating
+                                              : rl::tabular::TraceKind::Replacing;
+    sweep->alphas = settings.alphas;
+    for (std::size_t i = 0; i < settings.lambdas.size(); ++i) {
+      const double lambda = settings.lambdas[i];
+      // The stream does not depend on the trace kind: both kinds see the same episodes.
+      sweep->rms.push_back(mean_rms_at_each_alpha<rl::tabular::TdLambda>(
+          settings.alphas, settings.gamma, settings.episodes, settings.runs, settings.threads,
+          rl::derive_seed(settings.seed, kLambda + i), [&](int states, double alpha) {
+            return rl::tabular::TdLambda(
+                states,
+                {.lambda = lambda, .alpha = alpha, .gamma = settings.gamma, .traces = traces});
+          }));
+      sweep->names.push_back(fmt::format("l={}", number(lambda)));
+    }
   }
   return f;
 }
