@@ -15,6 +15,7 @@
 #include <fmt/core.h>
 
 #include "core/rng.hpp"
+#include "lessons/cli/blocks.hpp"
 #include "lessons/cli/lesson_app.hpp"
 #include "lessons/cli/mdp_view.hpp"
 #include "lessons/cli/registry.hpp"
@@ -80,6 +81,42 @@ std::vector<CatalogueRow> catalogue_rows(bool build_large) {
   return rows;
 }
 
+TransitionTable transition_table(const mdp::FiniteMdp& mdp, State s) {
+  TransitionTable table{.state = s, .terminal = mdp.is_terminal(s), .rows = {}};
+  if (table.terminal) return table;
+  for (const Action a : mdp.legal_actions(s)) {
+    bool first = true;
+    for (const mdp::Outcome& o : mdp.outcomes(s, a)) {
+      table.rows.push_back({.action = a,
+                            .first = first,
+                            .prob = o.prob,
+                            .next = o.next,
+                            .reward = o.reward,
+                            .terminal = o.terminal,
+                            .expected_reward = mdp.expected_reward(s, a)});
+      first = false;
+    }
+  }
+  return table;
+}
+
+std::vector<Trajectory> random_trajectories(const mdp::FiniteMdp& mdp, double gamma, int episodes,
+                                            int max_steps, std::uint64_t seed) {
+  const mdp::TabularPolicy pi = mdp::TabularPolicy::uniform(mdp);
+  mdp::MdpEnvironment env(mdp, {.time_limit = max_steps});
+  std::vector<Trajectory> all;
+  for (int e = 0; e < episodes; ++e) {
+    Rng rng = make_rng(seed, static_cast<std::uint64_t>(e));
+    Trajectory t;
+    t.episode = mdp::run_episode(
+        env, [&](State s, Rng& r) { return pi.sample(s, r); }, rng, max_steps);
+    t.returns = mdp::discounted_returns(t.episode.rewards, gamma);
+    t.first_visit = mdp::first_visit_mask(t.episode.states);
+    all.push_back(std::move(t));
+  }
+  return all;
+}
+
 }  // namespace rl::lessons
 
 namespace {
@@ -139,12 +176,7 @@ void print_layouts(rl::cli::Output& out, const std::vector<const FiniteMdp*>& md
   for (const FiniteMdp* mdp : mdps) {
     if (!mdp->grid()) continue;
     std::string block = layout(*mdp, out.style());
-    int block_width = 0;
-    for (std::size_t at = 0, nl; at < block.size(); at = nl + 1) {
-      nl = block.find('\n', at);
-      if (nl == std::string::npos) nl = block.size();
-      block_width = std::max(block_width, rl::text::display_width(block.substr(at, nl - at)));
-    }
+    const int block_width = rl::cli::block_width(block);
     if (!blocks.empty() && width + 4 + block_width > 100) {
       out.print(rl::text::side_by_side(blocks, 4));
       out.line();
@@ -178,27 +210,23 @@ State parse_state(const FiniteMdp& mdp, const std::string& text) {
 }
 
 void print_transitions(rl::cli::Output& out, const FiniteMdp& mdp, State s) {
+  const rl::lessons::TransitionTable t = rl::lessons::transition_table(mdp, s);
+  if (t.terminal) {
+    out.line(
+        fmt::format("  {} is terminal: it has no actions, and its value is 0.", mdp.state_name(s)));
+    return;
+  }
   rl::text::Table table;
   table.title =
       fmt::format("p(s', r | s, a) of {}: state {} = {}", mdp.name(), s, mdp.state_name(s));
   table.row_label_header = "action";
   table.columns = {"p", "next s'", "r", "ends", "r(s,a)"};
   table.precision = {4, 0, 3, 0, 3};
-  if (mdp.is_terminal(s)) {
-    out.line(
-        fmt::format("  {} is terminal: it has no actions, and its value is 0.", mdp.state_name(s)));
-    return;
-  }
-  for (Action a : mdp.legal_actions(s)) {
-    bool first = true;
-    for (const rl::mdp::Outcome& o : mdp.outcomes(s, a)) {
-      const std::string label = first ? mdp.action_name(a) : "";
-      rl::text::Cell expected =
-          first ? rl::text::Cell{mdp.expected_reward(s, a)} : rl::text::Cell{};
-      table.add_row(label, {o.prob, mdp.state_name(o.next), o.reward,
-                            std::string(o.terminal ? "yes" : ""), expected});
-      first = false;
-    }
+  for (const rl::lessons::TransitionRow& row : t.rows) {
+    table.add_row(
+        row.first ? mdp.action_name(row.action) : "",
+        {row.prob, mdp.state_name(row.next), row.reward, std::string(row.terminal ? "yes" : ""),
+         row.first ? rl::text::Cell{row.expected_reward} : rl::text::Cell{}});
   }
   out.table(table);
 }
@@ -210,14 +238,12 @@ void print_trajectories(rl::cli::Output& out, const FiniteMdp& mdp, const Settin
                           settings.max_steps, gamma));
   out.formula(
       "G_t = R_{t+1} + gamma G_{t+1},   G_T = 0                                    (eq. 3.9)");
-  const rl::mdp::TabularPolicy pi = rl::mdp::TabularPolicy::uniform(mdp);
-  rl::mdp::MdpEnvironment env(mdp, {.time_limit = settings.max_steps});
-  for (int e = 0; e < settings.episodes; ++e) {
-    rl::Rng rng = rl::make_rng(out.seed(), static_cast<std::uint64_t>(e));
-    const rl::mdp::Episode ep = rl::mdp::run_episode(
-        env, [&](State s, rl::Rng& r) { return pi.sample(s, r); }, rng, settings.max_steps);
-    const std::vector<double> g = rl::mdp::discounted_returns(ep.rewards, gamma);
-    const std::vector<bool> first = rl::mdp::first_visit_mask(ep.states);
+  const std::vector<rl::lessons::Trajectory> trajectories = rl::lessons::random_trajectories(
+      mdp, gamma, settings.episodes, settings.max_steps, out.seed());
+  for (std::size_t e = 0; e < trajectories.size(); ++e) {
+    const rl::mdp::Episode& ep = trajectories[e].episode;
+    const std::vector<double>& g = trajectories[e].returns;
+    const std::vector<bool>& first = trajectories[e].first_visit;
     rl::text::Table table;
     table.title = fmt::format("Episode {}: {} steps, {}, G_0 = {:.3f}", e + 1, ep.length(),
                               ep.terminated ? "terminated" : "truncated by the time limit",
@@ -226,7 +252,7 @@ void print_trajectories(rl::cli::Output& out, const FiniteMdp& mdp, const Settin
     table.columns = {"S_t", "A_t", "R_{t+1}", "G_t", "first visit"};
     table.precision = {0, 0, 2, 3, 0};
     const int shown = out.quick() ? std::min(ep.length(), 12) : std::min(ep.length(), 30);
-    for (int t = 0; t < shown; ++t) {
+    for (std::size_t t = 0; t < static_cast<std::size_t>(shown); ++t) {
       table.add_row(std::to_string(t),
                     {mdp.state_name(ep.states[t]), mdp.action_name(ep.actions[t]), ep.rewards[t],
                      g[t], std::string(first[t] ? "yes" : "")});

@@ -1,10 +1,12 @@
 // What lesson-mdp computes before it prints, for its tests.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "mdp/finite_mdp.hpp"
+#include "mdp/trajectory.hpp"
 
 namespace rl::lessons {
 
@@ -29,5 +31,32 @@ struct CatalogueRow {
 
 // Every catalogue problem; large ones are built only when `build_large`.
 std::vector<CatalogueRow> catalogue_rows(bool build_large);
+
+// p(s′, r | s, a) of one state as the model stores it: one row per outcome of each legal action.
+struct TransitionRow {
+  Action action = 0;
+  bool first = false;  // the action's first outcome (where the table names the action)
+  double prob = 0.0;
+  State next = 0;
+  double reward = 0.0;
+  bool terminal = false;         // the outcome ends the episode
+  double expected_reward = 0.0;  // r(s, a) = Σ p r over the action's outcomes (eq. 3.5)
+};
+struct TransitionTable {
+  State state = 0;
+  bool terminal = false;  // a terminal state has no actions
+  std::vector<TransitionRow> rows;
+};
+TransitionTable transition_table(const mdp::FiniteMdp& mdp, State s);
+
+// Episodes of the equiprobable random policy, episode e from make_rng(seed, e), with their
+// returns G_t = R_{t+1} + γ G_{t+1} (eq. 3.9) and which steps first visit their state.
+struct Trajectory {
+  mdp::Episode episode;
+  std::vector<double> returns;
+  std::vector<bool> first_visit;
+};
+std::vector<Trajectory> random_trajectories(const mdp::FiniteMdp& mdp, double gamma, int episodes,
+                                            int max_steps, std::uint64_t seed);
 
 }  // namespace rl::lessons

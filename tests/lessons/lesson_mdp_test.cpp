@@ -1,7 +1,9 @@
 // The reachable-state counts lesson-mdp prints beside each problem's state count, against counts
-// made by hand.
+// made by hand; its transition tables against the book's examples; its trajectories' returns
+// against eq. 3.9 worked backwards in the test.
 #include "lessons/lesson_mdp.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 namespace {
 
 using rl::lessons::count_reachable_states;
+using rl::State;
 using rl::mdp::FiniteMdp;
 
 TEST(ReachableStates, FollowsOnlyPositiveProbabilitiesFromTheStartSupport) {
@@ -63,6 +66,118 @@ TEST(ReachableStates, CatalogueRowsCarryTheCounts) {
     }
   }
   EXPECT_TRUE(saw_taxi);
+}
+
+State named(const FiniteMdp& mdp, const std::string& name) {
+  for (State s = 0; s < mdp.num_states(); ++s) {
+    if (mdp.state_name(s) == name) return s;
+  }
+  ADD_FAILURE() << "no state " << name << " in " << mdp.name();
+  return 0;
+}
+
+TEST(TransitionTable, EveryActionFromAJumpsToAPrimeWithTen) {
+  // Example 3.5: "From state A, all four actions yield a reward of +10 and take the agent to A'."
+  const FiniteMdp grid = rl::mdp::build_problem("gridworld-3.5");
+  const rl::lessons::TransitionTable t = rl::lessons::transition_table(grid, named(grid, "(0,1)"));
+  ASSERT_FALSE(t.terminal);
+  ASSERT_EQ(t.rows.size(), 4U);
+  for (const rl::lessons::TransitionRow& row : t.rows) {
+    EXPECT_TRUE(row.first);
+    EXPECT_DOUBLE_EQ(row.prob, 1.0);
+    EXPECT_EQ(grid.state_name(row.next), "(4,1)");
+    EXPECT_DOUBLE_EQ(row.reward, 10.0);
+    EXPECT_DOUBLE_EQ(row.expected_reward, 10.0);
+    EXPECT_FALSE(row.terminal);
+  }
+}
+
+TEST(TransitionTable, TheCliffSendsBackToTheStartWithoutEnding) {
+  // Example 6.6: "Stepping into this region incurs a reward of −100 and sends the agent instantly
+  // back to the start." From (2,1), down is the cliff; the start is (3,0).
+  const FiniteMdp cliff = rl::mdp::build_problem("cliff");
+  const rl::lessons::TransitionTable t =
+      rl::lessons::transition_table(cliff, named(cliff, "(2,1)"));
+  int into_cliff = 0;
+  for (const rl::lessons::TransitionRow& row : t.rows) {
+    EXPECT_DOUBLE_EQ(row.prob, 1.0);  // deterministic
+    EXPECT_FALSE(row.terminal);
+    if (row.reward == -100.0) {
+      ++into_cliff;
+      EXPECT_EQ(cliff.state_name(row.next), "(3,0)");
+      EXPECT_EQ(cliff.action_name(row.action), "down");
+    } else {
+      EXPECT_DOUBLE_EQ(row.reward, -1.0);
+    }
+  }
+  EXPECT_EQ(into_cliff, 1);
+}
+
+TEST(TransitionTable, TheSlipperyLakeGoesThreeWays) {
+  // Gymnasium's FrozenLake 4x4 (SFFF / FHFH / FFFH / HFFG), is_slippery: the intended direction
+  // or either perpendicular one, 1/3 each. From (1,0): left, up and down reach (1,0) (the wall),
+  // (0,0) and (2,0); right falls into the hole (1,1). Every action has three distinct outcomes,
+  // and three of the 12 end in the hole (down, right and up can slip right): terminal, reward 0.
+  const FiniteMdp lake = rl::mdp::build_problem("frozenlake-4x4");
+  const rl::lessons::TransitionTable t = rl::lessons::transition_table(lake, named(lake, "(1,0)"));
+  ASSERT_EQ(t.rows.size(), 12U);
+  int holes = 0;
+  std::vector<double> total(static_cast<std::size_t>(lake.num_actions()), 0.0);
+  for (const rl::lessons::TransitionRow& row : t.rows) {
+    EXPECT_NEAR(row.prob, 1.0 / 3.0, 1e-12);
+    EXPECT_DOUBLE_EQ(row.reward, 0.0);
+    EXPECT_DOUBLE_EQ(row.expected_reward, 0.0);  // only the goal pays
+    total[static_cast<std::size_t>(row.action)] += row.prob;
+    if (row.terminal) {
+      ++holes;
+      EXPECT_EQ(lake.state_name(row.next), "(1,1)");
+    }
+  }
+  for (const double p : total) EXPECT_NEAR(p, 1.0, 1e-12);
+  EXPECT_EQ(holes, 3);
+}
+
+TEST(TransitionTable, ATerminalStateHasNoRows) {
+  const FiniteMdp grid = rl::mdp::build_problem("gridworld-4.1");
+  const State corner = *grid.terminal_states().begin();
+  const rl::lessons::TransitionTable t = rl::lessons::transition_table(grid, corner);
+  EXPECT_TRUE(t.terminal);
+  EXPECT_TRUE(t.rows.empty());
+}
+
+TEST(RandomTrajectories, ReturnsFollowEquation39AndTheRandomWalkEndsAtAnEdge) {
+  const FiniteMdp walk = rl::mdp::build_problem("random-walk");
+  const double gamma = 0.9;
+  const std::vector<rl::lessons::Trajectory> all =
+      rl::lessons::random_trajectories(walk, gamma, 20, 1000, 7);
+  ASSERT_EQ(all.size(), 20U);
+  for (const rl::lessons::Trajectory& t : all) {
+    const rl::mdp::Episode& ep = t.episode;
+    ASSERT_EQ(t.returns.size(), ep.rewards.size());
+    ASSERT_TRUE(ep.terminated);  // 1000 steps: a walk over 5 states ends long before
+    // Backwards from G_T = 0: G_t = R_{t+1} + γ G_{t+1}.
+    double g = 0.0;
+    for (std::size_t k = ep.rewards.size(); k-- > 0;) {
+      g = ep.rewards[k] + gamma * g;
+      EXPECT_NEAR(t.returns[k], g, 1e-12);
+    }
+    // Example 6.2: +1 only on the right end, so G_0 = γ^(T−1) there and 0 on the left.
+    const double last = ep.rewards.back();
+    EXPECT_NEAR(t.returns.front(), last == 1.0 ? std::pow(gamma, ep.length() - 1) : 0.0, 1e-12);
+    // A first visit: no earlier step in the same state.
+    for (std::size_t k = 0; k < ep.states.size(); ++k) {
+      bool seen = false;
+      for (std::size_t j = 0; j < k; ++j) seen = seen || ep.states[j] == ep.states[k];
+      EXPECT_EQ(t.first_visit[k], !seen);
+    }
+  }
+  // The same seed, the same episodes; a time limit of 2 truncates the ones that need more.
+  EXPECT_EQ(rl::lessons::random_trajectories(walk, gamma, 20, 1000, 7)[3].episode.states,
+            all[3].episode.states);
+  for (const rl::lessons::Trajectory& t : rl::lessons::random_trajectories(walk, gamma, 20, 2, 7)) {
+    EXPECT_LE(t.episode.length(), 2);
+    EXPECT_EQ(t.episode.truncated, !t.episode.terminated);
+  }
 }
 
 }  // namespace
