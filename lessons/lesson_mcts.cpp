@@ -28,7 +28,6 @@
 #include "mdp/gridworlds.hpp"
 #include "mdp/reachability.hpp"
 #include "planning/alpha_beta.hpp"
-#include "planning/clock.hpp"
 #include "planning/connect_four.hpp"
 #include "planning/environment_mcts.hpp"
 #include "planning/mcts.hpp"
@@ -352,34 +351,36 @@ int play(const G& game, rl::planning::Bot<G>& bot, const Settings& settings, rl:
   return 0;
 }
 
-int run_play(const Settings& settings, rl::cli::Output& out) {
+// The bot named by --bot on `game`; make_alpha_beta builds the game's alpha-beta bot.
+template <class G, class MakeAlphaBeta>
+int play_bot(const G& game, MakeAlphaBeta make_alpha_beta, const Settings& settings,
+             rl::cli::Output& out) {
   using namespace rl::planning;
-  const MctsOptions options{.uct_c = settings.c, .iterations = settings.iterations};
-  if (settings.game == "tic-tac-toe") {
-    const TicTacToe game;
-    if (settings.bot == "random") {
-      RandomBot<TicTacToe> bot(game);
-      return play(game, bot, settings, out);
-    }
-    if (settings.bot == "alpha-beta") {
-      AlphaBetaBot<TicTacToe> bot(game, {.tt_log2_size = 16});
-      return play(game, bot, settings, out);
-    }
-    MctsBot<TicTacToe> bot(game, options);
-    return play(game, bot, settings, out);
-  }
-  const ConnectFour game;
   if (settings.bot == "random") {
-    RandomBot<ConnectFour> bot(game);
+    RandomBot<G> bot(game);
     return play(game, bot, settings, out);
   }
   if (settings.bot == "alpha-beta") {
-    AlphaBetaBot<ConnectFour, HeuristicEvaluation<ConnectFour>> bot(
-        game, {.depth = 6, .tt_log2_size = 20}, HeuristicEvaluation<ConnectFour>{&game});
+    auto bot = make_alpha_beta();
     return play(game, bot, settings, out);
   }
-  MctsBot<ConnectFour> bot(game, options);
+  MctsBot<G> bot(game, MctsOptions{.uct_c = settings.c, .iterations = settings.iterations});
   return play(game, bot, settings, out);
+}
+
+int run_play(const Settings& settings, rl::cli::Output& out) {
+  using namespace rl::planning;
+  if (settings.game == "tic-tac-toe") {
+    const TicTacToe game;
+    return play_bot(
+        game, [&] { return AlphaBetaBot<TicTacToe>(game, {.tt_log2_size = 16}); }, settings, out);
+  }
+  const ConnectFour game;
+  auto alpha_beta = [&] {
+    return AlphaBetaBot<ConnectFour, HeuristicEvaluation<ConnectFour>>(
+        game, {.depth = 6, .tt_log2_size = 20}, HeuristicEvaluation<ConnectFour>{&game});
+  };
+  return play_bot(game, alpha_beta, settings, out);
 }
 
 int run_mcts(int argc, char** argv) {
