@@ -124,7 +124,7 @@ TEST(LessonTdExample62, TdAfterHundredEpisodesIsNearTheTrueValues) {
   // fluctuating about them. Over 50 seeds each state's estimate has a standard deviation of
   // 0.04-0.07, so the mean over seeds has a standard error below 0.01 and a band of ±0.06 is 6
   // of them. A single run's RMS has a standard deviation of about 0.03; the mean of 50 about
-  // 0.004, and the book's curve for α = 0.1 lies at about 0.05-0.06 after 100 episodes.
+  // 0.004; here it is about 0.05, the level of the α = 0.1 curve of Example 6.2 (right).
   constexpr int kSeeds = 50;
   Eigen::VectorXd mean = Eigen::VectorXd::Zero(7);
   double rms = 0.0;
@@ -164,10 +164,10 @@ TEST(LessonTdExample62, TdBelowMcAfterHundredEpisodes) {
   EXPECT_EQ(curves[0].name, "TD alpha=0.05");
   EXPECT_EQ(curves[3].name, "MC alpha=0.01");
   EXPECT_LT(worst_td, best_mc - 0.005);
-  // TD α = 0.05 after 100 episodes: about 0.05 in the book's figure (0.035-0.04 here).
+  // TD α = 0.05 is the lowest curve after 100 episodes, at 0.035-0.04 here.
   EXPECT_GT(curves[0].rms[100], 0.02);
   EXPECT_LT(curves[0].rms[100], 0.07);
-  // MC learns slowly: none is below 0.07 after 100 episodes (0.1 or so in the book).
+  // MC learns slowly: none is below 0.07 after 100 episodes (0.08-0.11 here).
   EXPECT_GT(best_mc, 0.07);
 }
 
@@ -185,9 +185,9 @@ TEST(LessonTdExample62, TdWithTheLargestStepSizeRisesAgain) {
 // Figure 6.2
 
 TEST(LessonTdFigure62, BatchTdBelowBatchMc) {
-  // Figure 6.2: after 100 episodes batch TD is at about 0.04 and batch MC at about 0.06. 50 runs:
-  // the means over episodes 91-100 have standard errors of about 0.003, so the bands are wide
-  // and still separate the methods.
+  // Figure 6.2: batch TD stays below batch MC; after 100 episodes they are at about 0.04 and
+  // 0.06 here. 50 runs: the means over episodes 91-100 have standard errors of about 0.003, so
+  // the bands are wide and still separate the methods.
   const BatchFigure b = batch_figure({.runs = 50});
   ASSERT_EQ(b.td_rms.size(), 100u);
   ASSERT_EQ(b.mc_rms.size(), 100u);
@@ -215,9 +215,11 @@ TEST(LessonTdFigure62, TheStepSizeShrinksForLongBatches) {
 // Figures 7.2 and 12.6
 
 TEST(LessonTdFigure72, AnIntermediateNIsBest) {
-  // Figure 7.2: n = 4 is best (about 0.26 at α ≈ 0.4), n = 1 needs a large α and stays near
-  // 0.35, n = 512 behaves like MC: only small α work and its best is far higher. 50 runs of 10
-  // episodes: each point's standard error is about 0.01, the gaps below are 5 or more.
+  // Figure 7.2: an intermediate n is best (here n = 4, about 0.26 at α ≈ 0.4), n = 1 needs a
+  // large α and stays near 0.35, n = 512 behaves like MC: only small α work and its best is far
+  // higher. 50 runs of 10 episodes: each point's standard error is about 0.01; the gaps seen
+  // over seeds (0.08 to n = 1, 0.045 to n = 16, 0.3 to n = 512) exceed the margins asserted by
+  // 2.5 standard errors or more.
   const AlphaSweep s =
       n_step_figure({.ns = {1, 4, 8, 16, 512}, .alphas = alpha_grid(10), .runs = 50});
   ASSERT_EQ(s.names, (std::vector<std::string>{"n=1", "n=4", "n=8", "n=16", "n=512"}));
@@ -233,9 +235,10 @@ TEST(LessonTdFigure72, AnIntermediateNIsBest) {
 }
 
 TEST(LessonTdFigure126, AnIntermediateLambdaIsBest) {
-  // Figure 12.6: TD(λ) with accumulating traces does best at intermediate λ (about 0.26 at
+  // Figure 12.6: TD(λ) with accumulating traces does best at intermediate λ (here about 0.26 at
   // λ = 0.8, α ≈ 0.3), λ = 0 is TD(0) (≈ 0.35, as n = 1), and λ = 1 only tolerates tiny α. 30
-  // runs: each point's standard error is about 0.01.
+  // runs: each point's standard error is about 0.01; the gaps seen over seeds (0.07 to λ = 0,
+  // 0.35 to λ = 1) exceed the margins asserted by 3 standard errors or more.
   const LambdaFigure f =
       td_lambda_figure({.lambdas = {0.0, 0.4, 0.8, 1.0}, .alphas = alpha_grid(20), .runs = 30});
   const AlphaSweep& acc = f.accumulating;
