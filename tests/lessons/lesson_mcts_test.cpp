@@ -170,7 +170,9 @@ TEST(LessonMctsConvergence, TheMoveChoiceReachesTheAlphaBetaAnswer) {
     EXPECT_EQ(row.right, right);
   }
   EXPECT_EQ(f.rows[1].right, 6);
-  // Q of a drawing move tends to its value 0 from above (the opponent's random rollouts err).
+  // Q of a drawing move tends to its value 0 from above (the opponent's random rollouts err);
+  // the lesson: 0.074 at 1000 iterations. Each Q averages ~250 outcomes of ±1 or 0 (standard
+  // error ~0.06) and six are averaged, so the band is several standard errors wide.
   EXPECT_GT(f.rows[1].mean_q, -0.1);
   EXPECT_LT(f.rows[1].mean_q, 0.3);
 }
@@ -289,6 +291,9 @@ TEST(LessonMctsGridworld, TheLessonsAgentCrossesTheDynaMazeOnAShortestPath) {
 // Tournaments
 
 TEST(LessonMctsTournament, NeverLosesToRandomAndNeverBeatsPerfectPlay) {
+  // Fixed seed. 1000 iterations a move finds every immediate win and block of tic-tac-toe (see
+  // above: 300 and 1000 suffice), so random play never gets a line; the lesson's 20 games: 20
+  // wins. Full-depth alpha-beta plays perfectly and cannot lose, whatever the seed.
   const int games = 10;
   const std::vector<planning::MatchResult> r = tic_tac_toe_tournament({.games = games});
   ASSERT_EQ(r.size(), 5u);
