@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <map>
 #include <numbers>
-#include <string>
 #include <vector>
 
 #include "core/types.hpp"
