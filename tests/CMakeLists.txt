@@ -46,21 +46,20 @@ rl_add_test_folder(cli DEPS rl::cli)
 # The gdb pretty-printers (scripts/gdb), on a tiny program run in batch gdb.
 add_subdirectory(debug)
 # Tests of lesson bodies: tests/lessons/lesson_x_test.cpp is the binary lesson_x_tests and links
-# lesson_x's body only, so a change to one lesson relinks one test binary; the other files there
-# (the tour's) link every body.
+# lesson_x's body only, so a change to one lesson relinks one test binary. The tour's tests (and
+# any file not named after a lesson) link every body: the tour lists and runs them all.
 if(RL_BUILD_LESSONS)
   file(GLOB lesson_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lessons/*_test.cpp)
-  set(shared_lesson_tests "")
   foreach(src ${lesson_tests})
     get_filename_component(name ${src} NAME_WE)
     string(REGEX REPLACE "_test$" "" stem ${name})
-    if(TARGET rl_lesson_body_${stem})
-      rl_add_test_folder(lessons TARGET ${stem}_tests SOURCES ${src} DEPS rl_lesson_body_${stem})
+    if(TARGET rl_lesson_body_${stem} AND NOT stem STREQUAL "tour")
+      set(bodies rl_lesson_body_${stem})
     else()
-      list(APPEND shared_lesson_tests ${src})
+      set(bodies ${RL_LESSON_BODIES})
     endif()
+    rl_add_test_folder(lessons TARGET ${stem}_tests SOURCES ${src} DEPS ${bodies})
   endforeach()
-  rl_add_test_folder(lessons SOURCES ${shared_lesson_tests} DEPS ${RL_LESSON_BODIES})
 endif()
 
 # Every lesson runs in the suite with --quick (and once more in plain ASCII without colour).
