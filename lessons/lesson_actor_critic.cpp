@@ -65,7 +65,7 @@ cli::PolicyRun train_quietly(deep::PolicyLearner& learner, deep::ControlEnvironm
   return run;
 }
 
-cli::PolicyRun train(const PolicyTrainer& trainer, deep::PolicyLearner& learner,
+cli::PolicyRun train(const PendulumTrainer& trainer, deep::PolicyLearner& learner,
                      deep::ControlEnvironment& test_env, Rng& rng,
                      const deep::TrainerOptions& options, bool on_policy,
                      const std::string& file_stem) {
@@ -79,7 +79,7 @@ template <class Learner, class Options>
 OffPolicyLearner train_learner(const OffPolicySettings& s, Options options, std::uint64_t seed,
                                int seed_number, Stream stream,
                                const deep::TrainerOptions& trainer_options,
-                               deep::ControlEnvironment& test_env, const PolicyTrainer& trainer) {
+                               deep::ControlEnvironment& test_env, const PendulumTrainer& trainer) {
   options.gamma = s.gamma;
   options.tau = s.tau;
   options.batch_size = s.batch;
@@ -104,7 +104,7 @@ OffPolicyLearner train_learner(const OffPolicySettings& s, Options options, std:
 }  // namespace
 
 std::vector<std::vector<OffPolicyLearner>> off_policy_runs(const OffPolicySettings& s,
-                                                           const PolicyTrainer& trainer) {
+                                                           const PendulumTrainer& trainer) {
   for (const std::string& name : s.learners)
     if (name != "ddpg" && name != "td3" && name != "sac")
       throw InvalidOption(
@@ -136,7 +136,7 @@ std::vector<std::vector<OffPolicyLearner>> off_policy_runs(const OffPolicySettin
   return per_seed;
 }
 
-cli::PolicyRun ppo_pendulum(const PpoPendulumSettings& s, const PolicyTrainer& trainer) {
+cli::PolicyRun ppo_pendulum(const PpoPendulumSettings& s, const PendulumTrainer& trainer) {
   const std::uint64_t seed = derive_seed(s.seed, 0);  // as seed number 1
   // The RL Zoo's Pendulum settings (deep/ppo.hpp): with the CartPole defaults the critic's
   // large gradients swamp the joint clipping and the policy hardly moves.
@@ -218,7 +218,7 @@ struct Settings {
 using rl::cli::number;
 
 // Training with a progress bar on a terminal, --trace lines and with --csv the training logs.
-rl::lessons::PolicyTrainer trainer_for(rl::cli::Output& out) {
+rl::lessons::PendulumTrainer trainer_for(rl::cli::Output& out) {
   return [&out](rl::deep::PolicyLearner& learner, rl::deep::ControlEnvironment& test_env, Rng& rng,
                 const rl::deep::TrainerOptions& options, bool on_policy,
                 const std::string& file_stem) {

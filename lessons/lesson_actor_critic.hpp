@@ -21,7 +21,7 @@ inline constexpr double kPendulumThreshold = -200.0;
 
 // How a learner is trained and timed: the lesson passes cli::run_policy_training with its output
 // (a progress bar, --trace, --csv); empty: deep::train_policy alone, timed.
-using PolicyTrainer = std::function<cli::PolicyRun(
+using PendulumTrainer = std::function<cli::PolicyRun(
     deep::PolicyLearner& learner, deep::ControlEnvironment& test_env, Rng& rng,
     const deep::TrainerOptions& options, bool on_policy, const std::string& file_stem)>;
 
@@ -53,7 +53,7 @@ struct OffPolicyLearner {
 // Each learner trained on Pendulum-v1, one list per seed number (1, 2, ...). Throws
 // rl::InvalidOption for an unknown learner name.
 std::vector<std::vector<OffPolicyLearner>> off_policy_runs(const OffPolicySettings& settings,
-                                                           const PolicyTrainer& trainer = {});
+                                                           const PendulumTrainer& trainer = {});
 
 // ---- PPO (on-policy) on the same task ---------------------------------------------------------
 
@@ -66,7 +66,8 @@ struct PpoPendulumSettings {
 };
 
 // PPO-clip with the RL Zoo's Pendulum settings (γ 0.9, lr 1e-3, 10 epochs, 4 environments).
-cli::PolicyRun ppo_pendulum(const PpoPendulumSettings& settings, const PolicyTrainer& trainer = {});
+cli::PolicyRun ppo_pendulum(const PpoPendulumSettings& settings,
+                            const PendulumTrainer& trainer = {});
 
 // ---- the comparison table (steps to −200, best test ± std, steps/s) ------------------------
 
