@@ -1,6 +1,6 @@
 // WorkerTeam: the workers sleep on a condition variable between runs and claim parts under a
 // mutex; the calling thread claims parts too, so a run never waits for a worker that has not
-// started.
+// started. A short, bounded watch before each sleep saves the wake-up between two quick runs.
 #include "mdp/worker_team.hpp"
 
 #include <utility>
@@ -10,6 +10,29 @@
 #include "core/errors.hpp"
 
 namespace rl {
+namespace {
+
+// How many times a thread polls for what it waits on before it goes to sleep: a few
+// microseconds, about what one wake-up costs. Polling longer keeps two quick sweeps from paying
+// a wake-up between them on an idle machine, but on a machine whose other core is busy a
+// polling worker takes time from the thread doing the work (bench-dp's Busy benchmarks: 64 polls
+// keep 2 threads at about 0.9 of 1 thread on the smallest sweeps there, 50 µs of polling drops
+// it to 0.7, and yielding instead of polling to 0.1).
+constexpr int kWatchPolls = 256;
+
+// Polls done() up to kWatchPolls times; true if it became true.
+template <class Done>
+bool watch_for(const Done& done) {
+  for (int polls = 0; polls < kWatchPolls; ++polls) {
+    if (done()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+  return done();
+}
+
+}  // namespace
 
 WorkerTeam::WorkerTeam(int num_threads) {
   if (num_threads < 1 || num_threads > 256) {
@@ -39,6 +62,7 @@ void WorkerTeam::run(int parts, const std::function<void(int part)>& task) {
     next_part_ = 1;  // part 0 is the caller's
     running_ = 0;
     error_ = nullptr;
+    generation_.fetch_add(1, std::memory_order_release);
   }
   wake_.notify_all();
   run_part(task, 0);
@@ -47,6 +71,11 @@ void WorkerTeam::run(int parts, const std::function<void(int part)>& task) {
     const int part = next_part_++;
     lock.unlock();
     run_part(task, part);
+    lock.lock();
+  }
+  if (running_.load(std::memory_order_acquire) > 0) {
+    lock.unlock();
+    watch_for([this] { return running_.load(std::memory_order_acquire) == 0; });
     lock.lock();
   }
   done_.wait(lock, [this] { return running_ == 0; });
@@ -67,10 +96,22 @@ void WorkerTeam::run_part(const std::function<void(int)>& task, int part) noexce
 }
 
 void WorkerTeam::work(const std::stop_token& stop) {
+  std::uint64_t seen = 0;  // the last run this worker took part in
   std::unique_lock lock(mutex_);
   while (true) {
-    // Sleeps until a run has a part left (or the team stops).
-    if (!wake_.wait(lock, stop, [this] { return task_ != nullptr && next_part_ < parts_; })) return;
+    if (task_ == nullptr || next_part_ >= parts_) {
+      // Watches for the next run for a moment, then sleeps until one has a part left (or the
+      // team stops).
+      lock.unlock();
+      watch_for([&] {
+        return generation_.load(std::memory_order_acquire) != seen || stop.stop_requested();
+      });
+      lock.lock();
+      if (!wake_.wait(lock, stop, [this] { return task_ != nullptr && next_part_ < parts_; })) {
+        return;
+      }
+    }
+    seen = generation_.load(std::memory_order_relaxed);
     const std::function<void(int)>& task = *task_;
     const int part = next_part_++;
     ++running_;

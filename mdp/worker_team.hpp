@@ -3,16 +3,22 @@
 // for every part = 0..parts−1, and run() returns when every part is done.
 //
 // Between runs the workers sleep on a condition variable, so an idle team costs no CPU, and a
-// team on a machine whose cores are busy with other work does not compete with it. The parts
-// are handed out one at a time: the calling thread takes part 0 and then any part no worker has
-// claimed yet, so a worker that is slow to wake (its core busy elsewhere) delays nothing.
+// team on a machine whose cores are busy with other work does not compete with it. Before going
+// to sleep, a worker that has just finished a part watches for the next run for a few tens of
+// microseconds (as OpenMP's runtime does), and so does the caller waiting for the last part: the
+// sweeps of one solve follow each other that closely, and waking a sleeping thread costs about as
+// much as a whole sweep of a small model. The parts are handed out one at a time: the calling
+// thread takes part 0 and then any part no worker has claimed yet, so a worker that is slow to
+// wake (its core busy elsewhere) delays nothing.
 //
 // Which thread runs which part is not fixed, but what a part computes is: a task whose parts
 // write disjoint outputs (a synchronous sweep split by state ranges) gives bit-for-bit the same
 // results on any number of threads.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -53,7 +59,11 @@ class WorkerTeam {
   const std::function<void(int)>* task_ = nullptr;  // null between runs
   int parts_ = 0;
   int next_part_ = 0;  // the first part nobody has claimed yet
-  int running_ = 0;    // parts claimed by workers and not finished
+  // Parts claimed by workers and not finished: written under mutex_, read without it by the
+  // caller's short watch before it sleeps.
+  std::atomic<int> running_ = 0;
+  // Counts the runs: written under mutex_, read without it by a worker's watch for the next run.
+  std::atomic<std::uint64_t> generation_ = 0;
   std::exception_ptr error_;
   std::vector<std::jthread> workers_;  // last: stopped and joined before the members above go
 };

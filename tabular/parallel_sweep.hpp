@@ -20,6 +20,8 @@ class ParallelSweep {
   ParallelSweep(const std::vector<int>& row_begin, int threads);
 
   int threads() const { return team_.size(); }
+  // The ranges a sweep is split into: 1 when the model is too small to be worth splitting.
+  int ranges() const { return static_cast<int>(delta_.size()); }
 
   // sweep_range(begin, end) on every range, in parallel; each call returns the max |Δ| of its
   // states. Returns the max over all ranges. With one thread: sweep_range(0, S), inline.
