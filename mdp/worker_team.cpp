@@ -3,6 +3,7 @@
 // started. A short, bounded watch before each sleep saves the wake-up between two quick runs.
 #include "mdp/worker_team.hpp"
 
+#include <chrono>
 #include <utility>
 
 #include <fmt/format.h>
@@ -12,24 +13,28 @@
 namespace rl {
 namespace {
 
-// How many times a thread polls for what it waits on before it goes to sleep: a few
-// microseconds, about what one wake-up costs. Polling longer keeps two quick sweeps from paying
-// a wake-up between them on an idle machine, but on a machine whose other core is busy a
-// polling worker takes time from the thread doing the work (bench-dp's Busy benchmarks: 64 polls
-// keep 2 threads at about 0.9 of 1 thread on the smallest sweeps there, 50 µs of polling drops
-// it to 0.7, and yielding instead of polling to 0.1).
-constexpr int kWatchPolls = 256;
+// How long a thread polls for what it waits on before it goes to sleep. Back-to-back sweeps of
+// one solve follow each other within microseconds, and the two halves of a sweep end within
+// microseconds of each other, while waking a sleeping thread costs about as much as sweeping
+// 10,000 states: polling for 20 µs keeps a 300 × 300 sweep on 2 threads as fast as with threads
+// that never sleep (bench-dp). It is bounded, so an idle team costs nothing. Next to a busy core
+// a polling thread takes some time from the thread doing the work: 2 threads stay at 0.9–0.95 of
+// 1 thread there with 20 µs or 50 µs of polling, and yielding instead of polling falls to 0.1
+// (bench-dp's Busy benchmarks). Sweeps too small to pay for a second thread run on one
+// (ParallelSweep).
+constexpr std::chrono::microseconds kWatch{20};
 
-// Polls done() up to kWatchPolls times; true if it became true.
+// Polls done() until it is true or kWatch has passed; true if it became true.
 template <class Done>
 bool watch_for(const Done& done) {
-  for (int polls = 0; polls < kWatchPolls; ++polls) {
+  const auto until = std::chrono::steady_clock::now() + kWatch;
+  for (int polls = 1;; ++polls) {
     if (done()) return true;
+    if (polls % 64 == 0 && std::chrono::steady_clock::now() >= until) return done();
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
 #endif
   }
-  return done();
 }
 
 }  // namespace

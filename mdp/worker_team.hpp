@@ -4,10 +4,10 @@
 //
 // Between runs the workers sleep on a condition variable, so an idle team costs no CPU, and a
 // team on a machine whose cores are busy with other work does not compete with it. Before going
-// to sleep, a worker that has just finished a part watches for the next run for a few tens of
-// microseconds (as OpenMP's runtime does), and so does the caller waiting for the last part: the
-// sweeps of one solve follow each other that closely, and waking a sleeping thread costs about as
-// much as a whole sweep of a small model. The parts are handed out one at a time: the calling
+// to sleep, a worker that has just finished a part watches for the next run for 20 microseconds
+// (as OpenMP's runtime polls before it blocks), and so does the caller waiting for the last part:
+// the sweeps of one solve follow each other that closely, and waking a sleeping thread costs about
+// as much as a whole sweep of a small model. The parts are handed out one at a time: the calling
 // thread takes part 0 and then any part no worker has claimed yet, so a worker that is slow to
 // wake (its core busy elsewhere) delays nothing.
 //
