@@ -51,6 +51,18 @@ BanditFigure run_figure(const BanditExperiment& e, const TestbedOptions& testbed
           .result = run_experiment(testbed, agents, options_of(e))};
 }
 
+std::vector<rl::text::Series> series_of(const BanditFigure& f, Curve AgentResult::*curve,
+                                        double scale = 1.0) {
+  std::vector<rl::text::Series> series;
+  for (std::size_t i = 0; i < f.result.agents.size(); ++i) {
+    std::vector<double> y = (f.result.agents[i].*curve).mean;
+    for (double& v : y) v *= scale;
+    std::vector<double> x(f.result.steps.begin(), f.result.steps.end());
+    series.push_back({.name = f.labels[i], .y = std::move(y), .x = std::move(x)});
+  }
+  return series;
+}
+
 }  // namespace
 
 BanditFigure agents_figure(const BanditExperiment& experiment, const std::vector<Agent>& agents) {
@@ -203,6 +215,21 @@ RegretFigure regret_figure(const RegretSettings& s) {
   return f;
 }
 
+void print_reward_chart(cli::Output& out, const BanditFigure& f, const std::string& title) {
+  out.chart(series_of(f, &AgentResult::reward),
+            {.title = title, .x_label = "steps", .y_label = "", .width = 96, .height = 12});
+}
+
+void print_optimal_chart(cli::Output& out, const BanditFigure& f, const std::string& title) {
+  out.chart(series_of(f, &AgentResult::optimal, 100.0), {.title = title,
+                                                         .x_label = "steps",
+                                                         .y_label = "",
+                                                         .width = 96,
+                                                         .height = 12,
+                                                         .y_min = 0.0,
+                                                         .y_max = 100.0});
+}
+
 }  // namespace rl::lessons
 
 namespace {
@@ -272,31 +299,13 @@ int window_start(int steps) {
   return steps - std::max(1, steps / 10) + 1;
 }
 
-std::vector<rl::text::Series> series_of(const BanditFigure& f, Curve AgentResult::*curve,
-                                        double scale = 1.0) {
-  std::vector<rl::text::Series> series;
-  for (std::size_t i = 0; i < f.result.agents.size(); ++i) {
-    std::vector<double> y = (f.result.agents[i].*curve).mean;
-    for (double& v : y) v *= scale;
-    std::vector<double> x(f.result.steps.begin(), f.result.steps.end());
-    series.push_back({.name = f.labels[i], .y = std::move(y), .x = std::move(x)});
-  }
-  return series;
-}
 
 void reward_chart(const Context& c, const BanditFigure& f, const std::string& title) {
-  c.out.chart(series_of(f, &AgentResult::reward),
-              {.title = title, .x_label = "steps", .y_label = "", .width = 96, .height = 12});
+  rl::lessons::print_reward_chart(c.out, f, title);
 }
 
 void optimal_chart(const Context& c, const BanditFigure& f, const std::string& title) {
-  c.out.chart(series_of(f, &AgentResult::optimal, 100.0), {.title = title,
-                                                           .x_label = "steps",
-                                                           .y_label = "",
-                                                           .width = 96,
-                                                           .height = 12,
-                                                           .y_min = 0.0,
-                                                           .y_max = 100.0});
+  rl::lessons::print_optimal_chart(c.out, f, title);
 }
 
 // One row per agent: reward and % optimal averaged over the last tenth of the steps, the regret
@@ -751,7 +760,7 @@ void preview_bandits(rl::cli::Output& out) {
       rl::lessons::epsilon_greedy_figure({.experiment = {.runs = 200, .seed = out.seed()}});
   f.labels[0] = "greedy";
   out.line(rl::text::render_line_chart(
-      series_of(f, &AgentResult::reward),
+      rl::lessons::series_of(f, &AgentResult::reward),
       {.title = "Average reward on the 10-armed testbed (Fig 2.2, 200 runs)",
        .x_label = "steps",
        .y_label = "",

@@ -11,6 +11,10 @@
 #include "bandits/parameter_study.hpp"
 #include "bandits/testbed.hpp"
 
+namespace rl::cli {
+class Output;
+}
+
 namespace rl::lessons {
 
 // How the figures on the testbed are run: which testbed, how many runs of how many steps.
@@ -34,6 +38,11 @@ struct BanditFigure {
 // Any agents (a student's own too) on the experiment's testbed, labelled by their names.
 BanditFigure agents_figure(const BanditExperiment& experiment,
                            const std::vector<bandits::Agent>& agents);
+
+// The figures' two charts against steps: the average reward, and the % of runs that pulled an
+// optimal arm.
+void print_reward_chart(cli::Output& out, const BanditFigure& figure, const std::string& title);
+void print_optimal_chart(cli::Output& out, const BanditFigure& figure, const std::string& title);
 
 // S&B Figure 2.2: ε-greedy with sample averages, one agent per ε.
 struct EpsilonGreedySettings {
