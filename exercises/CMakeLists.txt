@@ -71,6 +71,12 @@ foreach(dir ${exercise_dirs})
     rl_target_warnings(${lib})
   endforeach()
   target_link_libraries(exercise_${id}_checks PUBLIC GTest::gtest)
+  # The checks compile with the test suite's flags, so its precompiled GoogleTest, Eigen and fmt
+  # serve them too.
+  get_property(test_pch GLOBAL PROPERTY RL_TEST_PCH_OWNER)
+  if(RL_PCH AND test_pch)
+    target_precompile_headers(exercise_${id}_checks REUSE_FROM ${test_pch})
+  endif()
 
   foreach(variant tests reference-tests)
     set(exe exercise-${id}-${variant})
@@ -127,9 +133,11 @@ foreach(dir ${exercise_dirs})
 endforeach()
 
 # The runner: exercise list | check NAME | run NAME | hint NAME [K] | reset NAME.
-add_executable(exercise runner/exercise.cpp runner/workbook.cpp)
-target_link_libraries(exercise PRIVATE rl::cli rl::text fmt::fmt)
-target_include_directories(exercise PRIVATE ${PROJECT_SOURCE_DIR})
+add_library(rl_exercise_workbook STATIC runner/workbook.cpp)
+target_include_directories(rl_exercise_workbook PUBLIC ${PROJECT_SOURCE_DIR})
+rl_target_warnings(rl_exercise_workbook)
+add_executable(exercise runner/exercise.cpp)
+target_link_libraries(exercise PRIVATE rl_exercise_workbook rl::cli rl::text fmt::fmt)
 target_compile_definitions(exercise PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RL_BINARY_DIR="${PROJECT_BINARY_DIR}" RL_CMAKE_COMMAND="${CMAKE_COMMAND}"
   RL_CMAKE_GENERATOR="${CMAKE_GENERATOR}")
@@ -137,3 +145,14 @@ set_target_properties(exercise PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 rl_target_warnings(exercise)
 # Every student binary, for `exercise list` (which builds them all before it runs them).
 add_custom_target(exercises DEPENDS ${student_targets})
+
+# The workbook's README parsing, in the suite; the runner itself on the stubs, by .ci/run.
+add_executable(exercise_runner_tests runner/workbook_test.cpp)
+target_link_libraries(exercise_runner_tests PRIVATE rl_exercise_workbook GTest::gtest
+  GTest::gtest_main)
+target_compile_definitions(exercise_runner_tests PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rl_target_warnings(exercise_runner_tests)
+gtest_discover_tests(exercise_runner_tests)
+add_test(NAME exercise.runner COMMAND ${CMAKE_COMMAND} -DEXERCISE=$<TARGET_FILE:exercise>
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/runner/runner_test.cmake)
+set_tests_properties(exercise.runner PROPERTIES LABELS exercise-stub TIMEOUT 600 RUN_SERIAL TRUE)

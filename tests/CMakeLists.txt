@@ -103,10 +103,12 @@ if(RL_BUILD_LESSONS)
 endif()
 
 # `cmake --install` into a temporary prefix, then build the student projects of tests/install
-# against it: an agent, a learner, an environment and a lesson of one's own.
+# against it: an agent, a learner, an environment and a lesson of one's own, and the workbook's
+# project template (exercises/template).
 if(NOT RL_SANITIZE)
   add_test(NAME install.student_projects COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCTEST=${CMAKE_CTEST_COMMAND}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)

@@ -11,6 +11,7 @@
 // the lessons: --color, --ascii, --seed, --quick (passed on to `run`). Usage errors exit with 2.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -79,6 +80,22 @@ std::string compiler_messages(const fs::path& log) {
   return out;
 }
 
+// Words of `text` in lines of at most `width` columns (a longer word gets a line of its own).
+std::vector<std::string> wrap(const std::string& text, int width) {
+  std::vector<std::string> lines(1);
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    std::string& line = lines.back();
+    if (!line.empty() &&
+        rl::text::display_width(line) + 1 + rl::text::display_width(word) > width) {
+      lines.push_back(word);
+    } else {
+      line += (line.empty() ? "" : " ") + word;
+    }
+  }
+  return lines;
+}
+
 class Runner {
  public:
   explicit Runner(rl::cli::Output& out) : out_(out) {}
@@ -127,9 +144,14 @@ class Runner {
       out_.line(fmt::format("{} has no hints", e.id));
       return;
     }
-    const std::string& text = e.hints[static_cast<std::size_t>(k - 1)];
-    out_.line(paint(fmt::format("hint {} of {}:", k, e.hints.size()), "33;1", style()) + " " +
-              rl::text::styled_text(text, style()));
+    const std::string lead = fmt::format("hint {} of {}: ", k, e.hints.size());
+    const std::vector<std::string> lines =
+        wrap(rl::text::styled_text(e.hints[static_cast<std::size_t>(k - 1)], style()),
+             100 - static_cast<int>(lead.size()));
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      out_.line((i == 0 ? paint(lead, "33;1", style()) : std::string(lead.size(), ' ')) +
+                lines[i]);
+    }
     if (k > hints_shown(e)) {
       fs::create_directories(state_dir(e));
       std::ofstream(state_dir(e) / "hints-shown") << k << '\n';
@@ -301,6 +323,22 @@ int main(int argc, char** argv) {
   CLI::App* reset = cli.add_subcommand("reset", "put the stub back in student.cpp");
   exercise_name(reset);
   reset->add_flag("--yes", yes, "do not ask");
+  // An unknown command gets its own message (CLI11 would only say that one is required).
+  const std::vector<std::string> commands = {"list", "check", "run", "hint", "reset"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.empty() || arg[0] == '-') {
+      if (arg == "--seed" || arg == "--csv" || arg == "--color") ++i;  // flags with a value
+      continue;
+    }
+    if (std::find(commands.begin(), commands.end(), arg) == commands.end()) {
+      std::cerr << fmt::format("exercise: no command '{}'; allowed: {}\n", arg,
+                               fmt::join(commands, ", "))
+                << "Usage: exercise list | check NAME | run NAME | hint NAME [K] | reset NAME\n";
+      return 2;
+    }
+    break;
+  }
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
 
   std::optional<ExerciseInfo> e;

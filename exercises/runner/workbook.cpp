@@ -38,7 +38,19 @@ int item_number(const std::string& line, std::size_t& text_at) {
 std::string readme_title(const std::string& readme) {
   std::istringstream in(readme);
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("# ", 0) == 0) return trim(line.substr(2));
+    if (line.rfind("# ", 0) != 0) continue;
+    std::string title = trim(line.substr(2));
+    // "# 02 · UCB" -> "UCB": the list prints the number already.
+    std::size_t digits = 0;
+    while (digits < title.size() && std::isdigit(static_cast<unsigned char>(title[digits]))) {
+      ++digits;
+    }
+    if (digits > 0) {
+      for (const std::string sep : {" · ", " - ", ". ", " "}) {
+        if (title.compare(digits, sep.size(), sep) == 0) return trim(title.substr(digits + sep.size()));
+      }
+    }
+    return title;
   }
   return "";
 }
@@ -57,13 +69,8 @@ std::vector<std::string> readme_hints(const std::string& readme) {
     if (item_number(line, text_at) > 0) {
       hints.push_back(trim(line.substr(text_at)));
     } else if (!hints.empty() && !trim(line).empty()) {
-      hints.back() += "\n" + trim(line);  // a hint that goes on for several lines
-    } else if (!hints.empty() && trim(line).empty()) {
-      hints.back() += "\n";
+      hints.back() += " " + trim(line);  // a hint wrapped over several lines
     }
-  }
-  for (std::string& h : hints) {
-    while (!h.empty() && h.back() == '\n') h.pop_back();
   }
   return hints;
 }

@@ -99,6 +99,7 @@ class StudentPrinter : public testing::EmptyTestEventListener {
     for (const Failure& f : failures_) {
       std::cout << "    " << paint(f.where, "2", style_) << '\n';
       for (const std::string& line : rl::text::split_lines(f.message)) {
+        if (line.find_first_not_of(' ') == std::string::npos) continue;  // GoogleTest's spacing
         const bool is_hint = line.rfind("hint:", 0) == 0;
         std::cout << "    "
                   << (is_hint ? paint(rl::text::styled_text(line, style_), "33", style_)

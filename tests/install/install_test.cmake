@@ -5,6 +5,7 @@
 #   environment  a problem registered in the catalogue from its own file, solved by value iteration
 #   lesson       a lesson of one's own with the shared flags
 #   learner      a TD learner registered by name, picked by the installed lesson-control body
+#   template     exercises/template, the project a student copies to start their own
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
@@ -16,16 +17,20 @@ if(NOT rc EQUAL 0)
 endif()
 
 function(build_project name)
-  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/${name}
+  set(source ${SOURCE_DIR}/tests/install/${name})
+  if(ARGC GREATER 1)
+    set(source ${ARGV1})
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${source}
     -B ${WORK_DIR}/${name} -G ${GENERATOR} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
     RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "configuring tests/install/${name} against the installed toolkit failed (${rc})")
+    message(FATAL_ERROR "configuring ${source} against the installed toolkit failed (${rc})")
   endif()
   execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/${name} RESULT_VARIABLE rc
     OUTPUT_VARIABLE log ERROR_VARIABLE log)
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "building tests/install/${name} failed (${rc}):\n${log}")
+    message(FATAL_ERROR "building ${source} failed (${rc}):\n${log}")
   endif()
 endfunction()
 
@@ -61,3 +66,7 @@ expect("learner, on a map" 0 "Tree Backup on cliff walking.*Q\\(S,A\\) <- "
   --map ${prefix}/share/rl/maps/cliff_walking.txt --method tree-backup)
 expect("learner, an unknown one" 2 "allowed: sarsa, .*tree-backup"
   ${WORK_DIR}/learner/my-lesson-control --method tree-backupp)
+
+build_project(template ${SOURCE_DIR}/exercises/template)
+expect("template, its test" 0 "100% tests passed" ${CTEST} --test-dir ${WORK_DIR}/template)
+expect("template, its program" 0 "eps_t-greedy c=0.5 d=0.1 +[0-9.]+ +[0-9]+%" ${WORK_DIR}/template/my-agent)
