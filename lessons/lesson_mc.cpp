@@ -539,29 +539,13 @@ std::string hands_csv(const std::vector<std::string>& names, const std::vector<c
   return text;
 }
 
-// ---------------------------------------------------------------------------------------------
-// Figure 5.1: first-visit MC prediction of the stick-on-20 policy
+}  // namespace
 
-void print_figure_5_1(rl::cli::Output& out, const BlackjackExact& bjk, const Settings& s) {
+// Figure 5.1's panels: the estimates after f.early_games and after `episodes` games, each beside
+// the exact v_π, with their errors.
+void rl::lessons::print_prediction_panels(rl::cli::Output& out, const BlackjackExact& bjk,
+                                          const PredictionFigure& f, int episodes) {
   const Say say{out};
-  const int episodes = s.mc.episodes;
-  say.heading("Figure 5.1: first-visit MC prediction of the policy that sticks only on 20 or 21");
-  say.line(
-      fmt::format("  {} games dealt by the Blackjack environment; V(s) is the mean of the "
-                  "returns that",
-                  with_commas(episodes)));
-  say.line("  follow the first visit of s in a game.");
-  say.line();
-  say.formula(
-      "V(S_t) ← V(S_t) + (1/N(S_t)) [ G_t − V(S_t) ]      (the mean of the returns, Sec. 5.1)");
-
-  const rl::lessons::PredictionFigure f = rl::lessons::figure_5_1(bjk, s.mc);
-  const rl::tabular::TraceLabels labels = trace_labels(out);
-  print_traced<rl::tabular::Update>(say, "the updates of ", f.traced, [&](const auto& u) {
-    return rl::tabular::format_update(u, labels);
-  });
-  if (out.trace()) say.line();
-
   say.line(kHundredths);
   say.line("  columns: the dealer's card. Left: the MC estimate; right: the exact v_π (a linear");
   say.line("  solve on blackjack_model()).");
@@ -585,6 +569,34 @@ void print_figure_5_1(rl::cli::Output& out, const BlackjackExact& bjk, const Set
     if (f.early_games == episodes) break;
     if (early) out.pause(fmt::format("after {} games", with_commas(games)));
   }
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Figure 5.1: first-visit MC prediction of the stick-on-20 policy
+
+void print_figure_5_1(rl::cli::Output& out, const BlackjackExact& bjk, const Settings& s) {
+  const Say say{out};
+  const int episodes = s.mc.episodes;
+  say.heading("Figure 5.1: first-visit MC prediction of the policy that sticks only on 20 or 21");
+  say.line(
+      fmt::format("  {} games dealt by the Blackjack environment; V(s) is the mean of the "
+                  "returns that",
+                  with_commas(episodes)));
+  say.line("  follow the first visit of s in a game.");
+  say.line();
+  say.formula(
+      "V(S_t) ← V(S_t) + (1/N(S_t)) [ G_t − V(S_t) ]      (the mean of the returns, Sec. 5.1)");
+
+  const rl::lessons::PredictionFigure f = rl::lessons::figure_5_1(bjk, s.mc);
+  const rl::tabular::TraceLabels labels = trace_labels(out);
+  print_traced<rl::tabular::Update>(say, "the updates of ", f.traced, [&](const auto& u) {
+    return rl::tabular::format_update(u, labels);
+  });
+  if (out.trace()) say.line();
+
+  rl::lessons::print_prediction_panels(out, bjk, f, episodes);
   say.line(fmt::format("  {} games in {} (one thread).", with_commas(episodes),
                        speed(episodes, f.seconds)));
   say.line(fmt::format(

@@ -15,6 +15,10 @@
 #include "tabular/update_trace.hpp"
 #include "tabular/value_iteration.hpp"
 
+namespace rl::cli {
+class Output;
+}
+
 namespace rl::lessons {
 
 // The exact answers every blackjack section is compared with: dynamic programming on
@@ -63,6 +67,10 @@ struct PredictionFigure {
   std::vector<std::vector<tabular::Update>> traced;  // the updates of each traced game
 };
 PredictionFigure figure_5_1(const BlackjackExact& exact, const McSettings& settings);
+// Prints Figure 5.1's panels as lesson-mc does: the estimates after f.early_games and after
+// `episodes` games (f.late), each beside the exact v_π, with their RMS and largest errors.
+void print_prediction_panels(cli::Output& out, const BlackjackExact& exact,
+                             const PredictionFigure& f, int episodes);
 
 // Figure 5.2: Monte Carlo ES from the stick-on-20 policy.
 struct EsUpdate {
