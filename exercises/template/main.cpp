@@ -11,7 +11,7 @@ int main() {
   const int k = 10;
   const ExperimentResult r = run_experiment(
       {.arms = k, .kind = ArmKind::Bernoulli},
-      {DecayingEpsilonGreedy(k, 0.5, 0.1), EpsilonGreedy(k, {.epsilon = 0.1}), Ucb::ucb1(k)},
+      {DecayingEpsilonGreedy(k, 0.5, 0.5), EpsilonGreedy(k, {.epsilon = 0.1}), Ucb::ucb1(k)},
       {.runs = 200, .steps = 5000, .seed = 1, .record_steps = log_spaced_steps(5000, 20)});
   fmt::print("{:<28} {:>8} {:>10}\n", "agent", "regret", "% optimal");
   for (const AgentResult& a : r.agents) {

@@ -1,7 +1,9 @@
 // ε_t-greedy (Auer, Cesa-Bianchi & Fischer 2002, §3): ε-greedy whose exploration rate falls as
 //   ε_t = min(1, c k / (d² t))
-// with k arms, a constant c > 0 and d ≤ the gap between the best and the second-best mean. Its
-// regret grows like log T, where a constant ε gives regret linear in T.
+// with k arms, a constant c > 0 and d in (0, 1). With d no larger than the gap between the best
+// and the second-best mean (and c large enough) its regret grows like log T, where a constant ε
+// gives regret linear in T; on a horizon of a few thousand steps a larger d, exploring less,
+// does better (c = d = 0.5 is ε_t = 20/t for 10 arms).
 //
 // It satisfies the toolkit's BanditAgent concept (bandits/agent.hpp), so run_experiment runs it
 // next to the built-in agents. Change it, or write another agent beside it.

@@ -69,4 +69,4 @@ expect("learner, an unknown one" 2 "allowed: sarsa, .*tree-backup"
 
 build_project(template ${SOURCE_DIR}/exercises/template)
 expect("template, its test" 0 "100% tests passed" ${CTEST} --test-dir ${WORK_DIR}/template)
-expect("template, its program" 0 "eps_t-greedy c=0.5 d=0.1 +[0-9.]+ +[0-9]+%" ${WORK_DIR}/template/my-agent)
+expect("template, its program" 0 "eps_t-greedy c=0.5 d=0.5 +[0-9.]+ +[0-9]+%" ${WORK_DIR}/template/my-agent)
