@@ -262,7 +262,9 @@ std::map<Action, std::string> value_text(const std::vector<ActionValue>& values)
   return text;
 }
 
-void print_tic_tac_toe(rl::cli::Output& out, const rl::lessons::TicTacToeSolution& solution) {
+}  // namespace
+
+void rl::lessons::print_tic_tac_toe(rl::cli::Output& out, const TicTacToeSolution& solution) {
   const TicTacToe game;
   out.heading("Minimax on tic-tac-toe (the lectures' game tree)",
               "X is MAX and moves first, O is MIN; a finished game is worth +1 (X wins), "
@@ -306,6 +308,8 @@ void print_tic_tac_toe(rl::cli::Output& out, const rl::lessons::TicTacToeSolutio
   out.line("  cannot change the result, and the transposition table merges the 5,478 positions");
   out.line("  the tree reaches by different move orders.");
 }
+
+namespace {
 
 void print_principal_variation(rl::cli::Output& out, const std::vector<rl::lessons::PvMove>& pv) {
   const TicTacToe game;
@@ -530,7 +534,7 @@ int run_minimax(int argc, char** argv) {
   const rl::lessons::GameTreeSize connect_four_tree = rl::lessons::connect_four_tree_size(7);
 
   const rl::lessons::TicTacToeSolution solution = rl::lessons::solve_tic_tac_toe();
-  print_tic_tac_toe(out, solution);
+  rl::lessons::print_tic_tac_toe(out, solution);
   // The line of the last search (alpha-beta with the table, ordering and iterative deepening).
   print_principal_variation(out, rl::lessons::principal_variation_boards(
                                      solution.searches.back().result.principal_variation));

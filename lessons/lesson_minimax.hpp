@@ -11,6 +11,10 @@
 #include "planning/search.hpp"
 #include "planning/tic_tac_toe.hpp"
 
+namespace rl::cli {
+class Output;
+}  // namespace rl::cli
+
 namespace rl::lessons {
 
 // ---------------------------------------------------------------------------------------------
@@ -50,6 +54,11 @@ struct TicTacToeSolution {
 
 // Solves tic-tac-toe from the empty board by minimax, negamax and each alpha-beta variant.
 TicTacToeSolution solve_tic_tac_toe(const TicTacToeSettings& settings = {});
+
+// The lesson's first section: the value of the empty board, the values of X's first moves and of
+// its replies after weak_opening on two boards, and the table of nodes visited by each search
+// (its "% of minimax" column relative to searches.front()).
+void print_tic_tac_toe(cli::Output& out, const TicTacToeSolution& solution);
 
 // ---------------------------------------------------------------------------------------------
 // The principal variation as boards
