@@ -137,49 +137,10 @@ rl::tabular::TraceLabels trace_labels(const FiniteMdp& mdp, const rl::cli::Outpu
           .precision = 2};
 }
 
-// One greedy episode with respect to q (ties: the first action), at most max_steps steps.
+// One greedy episode (rl::lessons::greedy_path) and its picture (rl::lessons::render_path).
 using Path = rl::lessons::GreedyPath;
-
-Path greedy_path(const FiniteMdp& mdp, const ActionValues& q, std::uint64_t seed, int max_steps) {
-  rl::mdp::MdpEnvironment env(mdp);
-  Rng rng = rl::make_rng(seed);
-  Path path;
-  State s = env.reset(rng);
-  for (int t = 0; t < max_steps; ++t) {
-    const auto legal = mdp.legal_actions(s);
-    Action best = legal.front();
-    for (const Action a : legal) {
-      if (q(s, a) > q(s, best)) best = a;
-    }
-    path.states.push_back(s);
-    path.actions.push_back(best);
-    const rl::mdp::StepResult r = env.step(best, rng);
-    path.total_reward += r.reward;
-    s = r.next;
-    if (r.terminated) {
-      path.reached_terminal = true;
-      break;
-    }
-  }
-  return path;
-}
-
-// The path drawn as the arrows of the actions it takes, on an otherwise empty grid.
-// With --csv, also written as <title>.csv (the path's states with the action taken).
-std::string render_path(const FiniteMdp& mdp, const Path& path, const std::string& title,
-                        rl::cli::Output& out) {
-  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
-  std::vector<std::uint16_t> arrows(static_cast<std::size_t>(shape.rows * shape.cols), 0);
-  const auto& layout = *mdp.grid();
-  for (std::size_t i = 0; i < path.states.size(); ++i) {
-    const int cell = layout.state_cell[static_cast<std::size_t>(path.states[i])];
-    if (cell >= 0) {
-      arrows[static_cast<std::size_t>(cell)] |=
-          rl::cli::direction_of(mdp.action_name(path.actions[i]));
-    }
-  }
-  return out.policy_grid_block(shape, arrows, title, rl::cli::policy_cells(mdp, arrows));
-}
+using rl::lessons::greedy_path;
+using rl::lessons::render_path;
 
 std::string path_summary(const Path& path, int max_steps) {
   if (!path.reached_terminal) {
@@ -209,6 +170,53 @@ void print_q(rl::cli::Output& out, const FiniteMdp& mdp, const ActionValues& q,
 // ---------------------------------------------------------------------------------------------
 // Figure 6.3: SARSA on the windy gridworld
 
+// What print_windy shows while the learner learns (--trace, --step); nothing by default.
+struct WindyObservers {
+  std::function<rl::tabular::EpisodeObservers(int episode)> steps;  // each update of an episode
+  // After each episode: its statistics, the total steps so far and Q.
+  std::function<void(const EpisodeStats& stats, long long total, const ActionValues& q)> on_episode;
+};
+
+constexpr int kWindyPathSteps = 1000;     // a greedy path longer than this loops
+constexpr int kWindyMoreEpisodes = 1000;  // episodes run on until the greedy path reaches G
+
+rl::lessons::WindyRun windy_run_observed(const rl::lessons::WindySettings& settings,
+                                         const WindyObservers& observers) {
+  const FiniteMdp mdp = rl::mdp::windy_gridworld();
+  const rl::tabular::LearnerEntry learner = rl::tabular::find_learner(settings.learner);
+  rl::mdp::MdpEnvironment env(mdp);
+  rl::tabular::AnyLearner agent = learner.make(env, settings.learning);
+  Rng rng = rl::make_rng(rl::derive_seed(settings.seed, kWindy));
+  rl::lessons::WindyRun run;
+  run.name = learner.title;
+  run.time_steps = {0.0};  // the curve starts at (0, 0) as in the book
+  run.episodes = {0.0};
+  long long total = 0;
+  const rl::tabular::EpisodeOptions limit{.max_steps = 100000};
+  for (int e = 0; e < settings.episodes; ++e) {
+    const EpisodeStats stats = agent.run_episode(
+        env, rng, observers.steps ? observers.steps(e) : rl::tabular::EpisodeObservers{}, limit, e);
+    total += stats.steps;
+    run.last_steps = stats.steps;
+    run.time_steps.push_back(static_cast<double>(total));
+    run.episodes.push_back(e + 1);
+    if (observers.on_episode) observers.on_episode(stats, total, agent.q());
+  }
+  run.q = agent.q();
+
+  const std::uint64_t path_seed = rl::derive_seed(settings.seed, kWindy + 1);
+  run.path = greedy_path(mdp, agent.q(), path_seed, kWindyPathSteps);
+  // With a constant α the estimates near rarely visited states can still point the greedy
+  // policy into a loop; then the learner learns on until the greedy path reaches G.
+  while (!run.path.reached_terminal && run.more_episodes < kWindyMoreEpisodes) {
+    agent.run_episode(env, rng, {}, limit);
+    ++run.more_episodes;
+    run.path = greedy_path(mdp, agent.q(), path_seed, kWindyPathSteps);
+  }
+  run.q_path = agent.q();
+  return run;
+}
+
 void print_windy(rl::cli::Output& out, const Settings& s) {
   const FiniteMdp mdp = rl::mdp::windy_gridworld();
   const double alpha = or_default(s.alpha, 0.5);
@@ -222,49 +230,30 @@ void print_windy(rl::cli::Output& out, const Settings& s) {
                           number(alpha), number(epsilon), number(gamma), episodes));
   out.formula("Q(S,A) <- Q(S,A) + alpha [ R + gamma Q(S',A') - Q(S,A) ]      (6.7)");
 
-  rl::mdp::MdpEnvironment env(mdp);
-  rl::tabular::Sarsa agent(env, {.alpha = alpha, .gamma = gamma, .epsilon = epsilon});
-  Rng rng = rl::make_rng(rl::derive_seed(out.seed(), kWindy));
   const rl::tabular::TraceLabels labels = trace_labels(mdp, out);
-  std::vector<double> time_steps = {0.0};  // the curve starts at (0, 0) as in the book
-  std::vector<double> episode_number = {0.0};
-  long long total = 0;
-  int last_steps = 0;
-  const rl::tabular::EpisodeOptions limit{.max_steps = 100000};
-  for (int e = 0; e < episodes; ++e) {
-    const EpisodeStats stats =
-        out.trace()
-            ? rl::tabular::run_episode(env, agent, rng, trace_lines(out, labels, e), limit, e)
-            : rl::tabular::run_episode(env, agent, rng, limit);
-    total += stats.steps;
-    last_steps = stats.steps;
-    time_steps.push_back(static_cast<double>(total));
-    episode_number.push_back(e + 1);
-    if (out.options().step) {
+  WindyObservers observers;
+  if (out.trace()) {
+    observers.steps = [&](int e) { return trace_lines(out, labels, e); };
+  }
+  if (out.options().step) {
+    observers.on_episode = [&](const EpisodeStats& stats, long long total, const ActionValues& q) {
+      const int e = stats.episode;
       out.line(fmt::format("episode {}: {} steps (total {})", e + 1, stats.steps, total));
-      print_q(out, mdp, agent.q(), fmt::format("after episode {}", e + 1));
+      print_q(out, mdp, q, fmt::format("after episode {}", e + 1));
       out.pause(fmt::format("episode {}", e + 1));
-    }
+    };
   }
-  out.chart({{.name = "SARSA", .y = episode_number, .x = time_steps}},
-            {.title = "Figure 6.3: episodes completed against time steps",
-             .x_label = "time steps",
-             .y_label = "episodes",
-             .width = 96,
-             .height = 14});
+  const rl::lessons::WindyRun run =
+      windy_run_observed({.learner = "sarsa",
+                          .learning = {.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
+                          .episodes = episodes,
+                          .seed = out.seed()},
+                         observers);
+  rl::lessons::print_windy_chart(out, {run});
 
-  const std::uint64_t path_seed = rl::derive_seed(out.seed(), kWindy + 1);
-  Path path = greedy_path(mdp, agent.q(), path_seed, 1000);
-  print_q(out, mdp, agent.q(), fmt::format("after {} episodes", episodes));
-  // With a constant α the estimates near rarely visited states can still point the greedy
-  // policy into a loop; then SARSA learns on until the greedy path reaches G.
-  int more = 0;
-  const int max_more = 1000;
-  while (!path.reached_terminal && more < max_more) {
-    rl::tabular::run_episode(env, agent, rng, limit);
-    ++more;
-    path = greedy_path(mdp, agent.q(), path_seed, 1000);
-  }
+  print_q(out, mdp, run.q, fmt::format("after {} episodes", episodes));
+  const Path& path = run.path;
+  const int more = run.more_episodes;
   if (more > 0) {
     out.line(fmt::format("  after {} episodes the greedy policy loops; {}", episodes,
                          path.reached_terminal ? fmt::format("after {} more it reaches G:", more)
@@ -273,8 +262,8 @@ void print_windy(rl::cli::Output& out, const Settings& s) {
   print_pictures(out, {render_path(mdp, path, "the greedy path", out)});
   out.line(fmt::format("  greedy path: {} (the shortest path takes 15 steps)",
                        path_summary(path, 1000)));
-  out.line(fmt::format("  episode {}: {} steps, exploring with epsilon = {}", episodes, last_steps,
-                       number(epsilon)));
+  out.line(fmt::format("  episode {}: {} steps, exploring with epsilon = {}", episodes,
+                       run.last_steps, number(epsilon)));
   out.notice(
       "the first episode takes thousands of steps: with Q_0 = 0 every -1 makes the tried "
       "actions look worse than the untried ones, so SARSA sweeps the grid before it reaches G. "
@@ -397,65 +386,7 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
                                  .seed = out.seed(),
                                  .threads = s.threads});
 
-  std::vector<rl::text::Series> series;
-  std::vector<rl::text::Series> unsmoothed;  // for the CSV
-  // One row per run for the CSV: each run's rewards and its final greedy path.
-  rl::text::Table per_run;
-  per_run.title = "Figure 6.4: each run";
-  per_run.columns = {"method",
-                     "run",
-                     "mean sum of rewards",
-                     "mean of the last 100",
-                     "greedy path reaches G",
-                     "greedy path steps",
-                     "greedy path return"};
-  rl::text::Table table;
-  table.title = "Sum of rewards per episode (mean over runs)";
-  table.row_label_header = "method";
-  table.columns = {"episodes 1-" + std::to_string(episodes),
-                   fmt::format("last {}", std::min(100, episodes)), "greedy path reaches G",
-                   "its steps"};
-  table.precision = {1, 1};
-  // Each run's final greedy path. With a constant α the estimates keep moving, so in a few runs
-  // the greedy policy is caught in a loop; the pictures show the most common path among the
-  // runs that reach G.
-  for (const rl::lessons::CliffMethod& m : methods) {
-    const std::vector<double>& mean = m.mean_rewards;
-    series.push_back({.name = m.name, .y = smooth(mean, 10), .x = {}});
-    unsmoothed.push_back({.name = m.name, .y = mean, .x = {}});
-    const std::size_t n = mean.size();
-    for (std::size_t r = 0; r < m.runs.size(); ++r) {
-      const std::vector<double>& y = m.runs[r].rewards;
-      const Path& g = m.runs[r].greedy;
-      per_run.add_row({m.name, static_cast<double>(r + 1), mean_of_range(y, 0, y.size()),
-                       mean_of_range(y, y.size() - std::min<std::size_t>(100, y.size()), y.size()),
-                       std::string(g.reached_terminal ? "yes" : "no"),
-                       static_cast<double>(g.states.size()), g.total_reward});
-    }
-    table.add_row(
-        m.name,
-        {mean_of_range(mean, 0, n), mean_of_range(mean, n - std::min<std::size_t>(100, n), n),
-         fmt::format("in {} of {} runs", m.reached, runs),
-         m.has_common_path ? fmt::format("{} (most common)", m.common_path.states.size())
-                           : std::string("-")});
-  }
-  out.chart(series,
-            {.title = "Figure 6.4: sum of rewards during episode (mean over runs, "
-                      "smoothed over 10 episodes)",
-             .x_label = "episodes",
-             .y_label = "",
-             .width = 96,
-             .height = 14,
-             .y_min = -100.0,
-             .y_max = 0.0},
-            unsmoothed);
-  out.table(table);
-  out.csv(per_run.title, rl::text::to_csv(per_run));
-  std::vector<std::string> pictures;
-  for (const rl::lessons::CliffMethod& m : methods) {
-    pictures.push_back(render_path(mdp, m.common_path, m.name + "'s most common greedy path", out));
-  }
-  print_pictures(out, pictures);
+  rl::lessons::print_cliff_figure(out, methods, runs);
   out.notice(
       "Q-learning learns the optimal path right along the cliff (13 steps), but it learns the "
       "values of the greedy policy while it behaves epsilon-greedily, so now and then an "
@@ -471,18 +402,20 @@ void print_cliff(rl::cli::Output& out, const Settings& s) {
 
 namespace mb = rl::mdp::maximization_bias;
 
-template <class Learner, class Options>
-std::vector<double> left_per_episode(Options options, int episodes, std::uint64_t stream, int run) {
+// One run of `learner` on the maximization-bias MDP: 1 in each episode that took "left" in A.
+std::vector<double> left_per_episode(const rl::tabular::LearnerEntry& learner,
+                                     const rl::tabular::LearnerSettings& settings, int episodes,
+                                     std::uint64_t stream, int run) {
   rl::mdp::MaximizationBiasEnv env;
-  Learner agent(env, options);
+  rl::tabular::AnyLearner agent = learner.make(env, settings);
   Rng rng = rl::make_rng(stream, static_cast<std::uint64_t>(run));
   std::vector<double> left(static_cast<std::size_t>(episodes), 0.0);
   for (int e = 0; e < episodes; ++e) {
-    rl::tabular::run_episode_with(env, agent, rng, [&](const StepInfo& i) {
-      if (i.transition.state == mb::kA && i.transition.action == mb::kLeft) {
-        left[static_cast<std::size_t>(e)] = 1.0;
-      }
-    });
+    agent.run_episode(env, rng, {.on_step = [&](const StepInfo& i) {
+                        if (i.transition.state == mb::kA && i.transition.action == mb::kLeft) {
+                          left[static_cast<std::size_t>(e)] = 1.0;
+                        }
+                      }});
   }
   return left;
 }
@@ -503,43 +436,14 @@ void print_bias(rl::cli::Output& out, const Settings& s) {
   out.formula(
       "Q1(S,A) <- Q1(S,A) + alpha [ R + gamma Q2(S', argmax_a Q1(S',a)) - Q1(S,A) ]  (6.10)\n"
       "    (or the same with 1 and 2 swapped, on a fair coin; act epsilon-greedily on Q1 + Q2)");
-  const std::uint64_t base = rl::derive_seed(out.seed(), kBias);
-  const auto q = for_each_run<std::vector<double>>(runs, s.threads, [&](int r) {
-    return left_per_episode<rl::tabular::QLearning>(
-        rl::tabular::QLearningOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon}, episodes,
-        rl::derive_seed(base, 0), r);
-  });
-  const auto dq = for_each_run<std::vector<double>>(runs, s.threads, [&](int r) {
-    return left_per_episode<rl::tabular::DoubleQLearning>(
-        rl::tabular::DoubleQLearningOptions{.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
-        episodes, rl::derive_seed(base, 1), r);
-  });
-  std::vector<double> q_left = mean_of(q);
-  std::vector<double> dq_left = mean_of(dq);
-  for (double& x : q_left) x *= 100.0;
-  for (double& x : dq_left) x *= 100.0;
-  const std::vector<double> optimal(q_left.size(), 50.0 * epsilon);
-  out.chart({{.name = "Q-learning", .y = q_left, .x = {}},
-             {.name = "Double Q-learning", .y = dq_left, .x = {}},
-             {.name = "optimal (epsilon/2)", .y = optimal, .x = {}}},
-            {.title = "Figure 6.5: % left actions from A",
-             .x_label = "episodes",
-             .y_label = "% left",
-             .width = 96,
-             .height = 14,
-             .y_min = 0.0,
-             .y_max = 100.0});
-  rl::text::Table table;
-  table.title = "% left actions from A (mean over runs)";
-  table.row_label_header = "episode";
-  table.columns = {"Q-learning", "Double Q-learning"};
-  table.precision = {1, 1};
-  for (const int e : {1, 10, 20, 50, 100, 200, 300}) {
-    if (e > episodes) break;
-    const std::size_t i = static_cast<std::size_t>(e - 1);
-    table.add_row(std::to_string(e), {q_left[i], dq_left[i]});
-  }
-  out.table(table);
+  const std::vector<rl::lessons::BiasCurve> curves =
+      rl::lessons::bias_figure({.learners = {"q-learning", "double-q"},
+                                .learning = {.alpha = alpha, .gamma = gamma, .epsilon = epsilon},
+                                .runs = runs,
+                                .episodes = episodes,
+                                .seed = out.seed(),
+                                .threads = s.threads});
+  rl::lessons::print_bias_figure(out, curves, epsilon);
   out.notice(
       "all of B's actions are worth -0.1, but after a few visits some of their 10 noisy "
       "estimates are positive, and Q-learning's target max_a Q(B,a) takes the largest: left "
@@ -806,6 +710,174 @@ std::vector<CliffMethod> cliff_figure(const CliffSettings& settings) {
     methods.push_back(std::move(m));
   }
   return methods;
+}
+
+GreedyPath greedy_path(const mdp::FiniteMdp& mdp, const mdp::ActionValues& q, std::uint64_t seed,
+                       int max_steps) {
+  rl::mdp::MdpEnvironment env(mdp);
+  Rng rng = rl::make_rng(seed);
+  GreedyPath path;
+  State s = env.reset(rng);
+  for (int t = 0; t < max_steps; ++t) {
+    const auto legal = mdp.legal_actions(s);
+    Action best = legal.front();
+    for (const Action a : legal) {
+      if (q(s, a) > q(s, best)) best = a;
+    }
+    path.states.push_back(s);
+    path.actions.push_back(best);
+    const rl::mdp::StepResult r = env.step(best, rng);
+    path.total_reward += r.reward;
+    s = r.next;
+    if (r.terminated) {
+      path.reached_terminal = true;
+      break;
+    }
+  }
+  return path;
+}
+
+std::string render_path(const mdp::FiniteMdp& mdp, const GreedyPath& path, const std::string& title,
+                        cli::Output& out) {
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  std::vector<std::uint16_t> arrows(static_cast<std::size_t>(shape.rows * shape.cols), 0);
+  const auto& layout = *mdp.grid();
+  for (std::size_t i = 0; i < path.states.size(); ++i) {
+    const int cell = layout.state_cell[static_cast<std::size_t>(path.states[i])];
+    if (cell >= 0) {
+      arrows[static_cast<std::size_t>(cell)] |=
+          rl::cli::direction_of(mdp.action_name(path.actions[i]));
+    }
+  }
+  return out.policy_grid_block(shape, arrows, title, rl::cli::policy_cells(mdp, arrows));
+}
+
+WindyRun windy_run(const WindySettings& settings) {
+  return windy_run_observed(settings, {});
+}
+
+void print_windy_chart(cli::Output& out, const std::vector<WindyRun>& runs) {
+  std::vector<rl::text::Series> series;
+  for (const WindyRun& r : runs) {
+    series.push_back({.name = r.name, .y = r.episodes, .x = r.time_steps});
+  }
+  out.chart(series, {.title = "Figure 6.3: episodes completed against time steps",
+                     .x_label = "time steps",
+                     .y_label = "episodes",
+                     .width = 96,
+                     .height = 14});
+}
+
+void print_cliff_figure(cli::Output& out, const std::vector<CliffMethod>& methods, int runs) {
+  const FiniteMdp mdp = rl::mdp::cliff_walking();
+  const int episodes = methods.empty() ? 0 : static_cast<int>(methods.front().mean_rewards.size());
+  std::vector<rl::text::Series> series;
+  std::vector<rl::text::Series> unsmoothed;  // for the CSV
+  // One row per run for the CSV: each run's rewards and its final greedy path.
+  rl::text::Table per_run;
+  per_run.title = "Figure 6.4: each run";
+  per_run.columns = {"method",
+                     "run",
+                     "mean sum of rewards",
+                     "mean of the last 100",
+                     "greedy path reaches G",
+                     "greedy path steps",
+                     "greedy path return"};
+  rl::text::Table table;
+  table.title = "Sum of rewards per episode (mean over runs)";
+  table.row_label_header = "method";
+  table.columns = {"episodes 1-" + std::to_string(episodes),
+                   fmt::format("last {}", std::min(100, episodes)), "greedy path reaches G",
+                   "its steps"};
+  table.precision = {1, 1};
+  // Each run's final greedy path. With a constant α the estimates keep moving, so in a few runs
+  // the greedy policy is caught in a loop; the pictures show the most common path among the
+  // runs that reach G.
+  for (const rl::lessons::CliffMethod& m : methods) {
+    const std::vector<double>& mean = m.mean_rewards;
+    series.push_back({.name = m.name, .y = smooth(mean, 10), .x = {}});
+    unsmoothed.push_back({.name = m.name, .y = mean, .x = {}});
+    const std::size_t n = mean.size();
+    for (std::size_t r = 0; r < m.runs.size(); ++r) {
+      const std::vector<double>& y = m.runs[r].rewards;
+      const rl::lessons::GreedyPath& g = m.runs[r].greedy;
+      per_run.add_row({m.name, static_cast<double>(r + 1), mean_of_range(y, 0, y.size()),
+                       mean_of_range(y, y.size() - std::min<std::size_t>(100, y.size()), y.size()),
+                       std::string(g.reached_terminal ? "yes" : "no"),
+                       static_cast<double>(g.states.size()), g.total_reward});
+    }
+    table.add_row(
+        m.name,
+        {mean_of_range(mean, 0, n), mean_of_range(mean, n - std::min<std::size_t>(100, n), n),
+         fmt::format("in {} of {} runs", m.reached, runs),
+         m.has_common_path ? fmt::format("{} (most common)", m.common_path.states.size())
+                           : std::string("-")});
+  }
+  out.chart(series,
+            {.title = "Figure 6.4: sum of rewards during episode (mean over runs, "
+                      "smoothed over 10 episodes)",
+             .x_label = "episodes",
+             .y_label = "",
+             .width = 96,
+             .height = 14,
+             .y_min = -100.0,
+             .y_max = 0.0},
+            unsmoothed);
+  out.table(table);
+  out.csv(per_run.title, rl::text::to_csv(per_run));
+  std::vector<std::string> pictures;
+  for (const rl::lessons::CliffMethod& m : methods) {
+    pictures.push_back(render_path(mdp, m.common_path, m.name + "'s most common greedy path", out));
+  }
+  print_pictures(out, pictures);
+}
+
+std::vector<BiasCurve> bias_figure(const BiasSettings& settings) {
+  const std::uint64_t base = rl::derive_seed(settings.seed, kBias);
+  std::vector<BiasCurve> curves;
+  for (std::size_t i = 0; i < settings.learners.size(); ++i) {
+    const rl::tabular::LearnerEntry learner = rl::tabular::find_learner(settings.learners[i]);
+    const auto left =
+        for_each_run<std::vector<double>>(settings.runs, settings.threads, [&](int r) {
+          return left_per_episode(learner, settings.learning, settings.episodes,
+                                  rl::derive_seed(base, i), r);
+        });
+    BiasCurve curve{.name = learner.title, .left_percent = mean_of(left)};
+    for (double& x : curve.left_percent) x *= 100.0;
+    curves.push_back(std::move(curve));
+  }
+  return curves;
+}
+
+void print_bias_figure(cli::Output& out, const std::vector<BiasCurve>& curves, double epsilon) {
+  const std::size_t episodes = curves.empty() ? 0 : curves.front().left_percent.size();
+  std::vector<rl::text::Series> series;
+  for (const BiasCurve& c : curves)
+    series.push_back({.name = c.name, .y = c.left_percent, .x = {}});
+  series.push_back(
+      {.name = "optimal (epsilon/2)", .y = std::vector<double>(episodes, 50.0 * epsilon), .x = {}});
+  out.chart(series, {.title = "Figure 6.5: % left actions from A",
+                     .x_label = "episodes",
+                     .y_label = "% left",
+                     .width = 96,
+                     .height = 14,
+                     .y_min = 0.0,
+                     .y_max = 100.0});
+  rl::text::Table table;
+  table.title = "% left actions from A (mean over runs)";
+  table.row_label_header = "episode";
+  for (const BiasCurve& c : curves) {
+    table.columns.push_back(c.name);
+    table.precision.push_back(1);
+  }
+  for (const int e : {1, 10, 20, 50, 100, 200, 300}) {
+    if (static_cast<std::size_t>(e) > episodes) break;
+    const std::size_t i = static_cast<std::size_t>(e - 1);
+    std::vector<rl::text::Cell> row;
+    for (const BiasCurve& c : curves) row.emplace_back(c.left_percent[i]);
+    table.add_row(std::to_string(e), row);
+  }
+  out.table(table);
 }
 
 }  // namespace rl::lessons
