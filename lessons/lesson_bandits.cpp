@@ -63,6 +63,17 @@ std::vector<rl::text::Series> series_of(const BanditFigure& f, Curve AgentResult
   return series;
 }
 
+// Mean of a per-step curve over steps from..to (1-based; the curve has every step).
+double window(const Curve& curve, int from, int to) {
+  return rl::cli::mean_of_range(curve.mean, static_cast<std::size_t>(from - 1),
+                                static_cast<std::size_t>(to));
+}
+
+// The last tenth of the run, e.g. steps 901–1000.
+int window_start(int steps) {
+  return steps - std::max(1, steps / 10) + 1;
+}
+
 }  // namespace
 
 BanditFigure agents_figure(const BanditExperiment& experiment, const std::vector<Agent>& agents) {
@@ -230,12 +241,38 @@ void print_optimal_chart(cli::Output& out, const BanditFigure& f, const std::str
                                                          .y_max = 100.0});
 }
 
+// One row per agent: reward and % optimal averaged over the last tenth of the steps, the regret
+// at T and the average reward of the whole run. The ± columns are standard errors (of the last
+// step; the window's are smaller).
+void print_summary_table(cli::Output& out, const BanditFigure& f, const std::string& title,
+                         const std::string& label_header) {
+  const ExperimentResult& r = f.result;
+  const int steps = r.steps.back();
+  const int from = window_start(steps);
+  rl::text::Table table;
+  table.title = fmt::format("{}: reward and % optimal over steps {}–{}, regret at T = {}", title,
+                            from, steps, steps);
+  table.row_label_header = label_header;
+  table.columns = {"reward", "±", "% optimal", "±", "regret", "±", "avg reward 1–T"};
+  table.precision = {3, 3, 1, 1, 1, 1, 3};
+  for (std::size_t i = 0; i < r.agents.size(); ++i) {
+    const AgentResult& a = r.agents[i];
+    table.add_row(f.labels[i],
+                  {window(a.reward, from, steps), a.reward.std_error.back(),
+                   100.0 * window(a.optimal, from, steps), 100.0 * a.optimal.std_error.back(),
+                   a.regret.mean.back(), a.regret.std_error.back(), a.average_reward.mean});
+  }
+  out.table(table);
+}
+
 }  // namespace rl::lessons
 
 namespace {
 
 using namespace rl::bandits;
 using rl::lessons::BanditFigure;
+using rl::lessons::window;
+using rl::lessons::window_start;
 using Clock = std::chrono::steady_clock;
 
 struct Settings {
@@ -288,18 +325,6 @@ std::string with_commas(long long n) {
   return out;
 }
 
-// Mean of a per-step curve over steps from..to (1-based; the curve has every step).
-double window(const Curve& curve, int from, int to) {
-  return rl::cli::mean_of_range(curve.mean, static_cast<std::size_t>(from - 1),
-                                static_cast<std::size_t>(to));
-}
-
-// The last tenth of the run, e.g. steps 901–1000.
-int window_start(int steps) {
-  return steps - std::max(1, steps / 10) + 1;
-}
-
-
 void reward_chart(const Context& c, const BanditFigure& f, const std::string& title) {
   rl::lessons::print_reward_chart(c.out, f, title);
 }
@@ -308,28 +333,9 @@ void optimal_chart(const Context& c, const BanditFigure& f, const std::string& t
   rl::lessons::print_optimal_chart(c.out, f, title);
 }
 
-// One row per agent: reward and % optimal averaged over the last tenth of the steps, the regret
-// at T and the average reward of the whole run. The ± columns are standard errors (of the last
-// step; the window's are smaller).
 void summary_table(const Context& c, const BanditFigure& f, const std::string& title,
                    const std::string& label_header) {
-  const ExperimentResult& r = f.result;
-  const int steps = r.steps.back();
-  const int from = window_start(steps);
-  rl::text::Table table;
-  table.title = fmt::format("{}: reward and % optimal over steps {}–{}, regret at T = {}", title,
-                            from, steps, steps);
-  table.row_label_header = label_header;
-  table.columns = {"reward", "±", "% optimal", "±", "regret", "±", "avg reward 1–T"};
-  table.precision = {3, 3, 1, 1, 1, 1, 3};
-  for (std::size_t i = 0; i < r.agents.size(); ++i) {
-    const AgentResult& a = r.agents[i];
-    table.add_row(f.labels[i],
-                  {window(a.reward, from, steps), a.reward.std_error.back(),
-                   100.0 * window(a.optimal, from, steps), 100.0 * a.optimal.std_error.back(),
-                   a.regret.mean.back(), a.regret.std_error.back(), a.average_reward.mean});
-  }
-  c.out.table(table);
+  rl::lessons::print_summary_table(c.out, f, title, label_header);
 }
 
 // "2000 runs × 1000 steps · <testbed> · <extra>", broken into lines of at most 100 columns.

@@ -43,6 +43,10 @@ BanditFigure agents_figure(const BanditExperiment& experiment,
 // optimal arm.
 void print_reward_chart(cli::Output& out, const BanditFigure& figure, const std::string& title);
 void print_optimal_chart(cli::Output& out, const BanditFigure& figure, const std::string& title);
+// One row per agent: reward and % optimal over the last tenth of the steps, the regret at T and
+// the average reward of the whole run (the table under each of the lesson's figures).
+void print_summary_table(cli::Output& out, const BanditFigure& figure, const std::string& title,
+                         const std::string& label_header);
 
 // S&B Figure 2.2: ε-greedy with sample averages, one agent per ε.
 struct EpsilonGreedySettings {
