@@ -158,7 +158,11 @@ PpoLoss Ppo::loss_and_gradients(const OnPolicyBatch& mb) {
     const double a = mb.advantages(j);
     const double k3 = (r - 1.0) - log_ratio;
     double s = 0.0, ds = 0.0;
-    if (clip) {
+    if (clip && options_.clip_surrogate) {
+      const PpoSurrogate c = options_.clip_surrogate(r, a, epsilon);
+      s = c.value;
+      ds = c.d_log_prob;
+    } else if (clip) {
       s = ppo_clip_objective(r, a, epsilon);
       ds = ppo_clip_objective_gradient(r, a, epsilon) * r;
     } else {

@@ -34,6 +34,7 @@
 // policy barely moves.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -64,6 +65,17 @@ double adaptive_kl_update(double beta, double kl, double kl_target);
 
 enum class PpoVariant { clip, adaptive_kl };
 
+// One sample's clipped surrogate s = min(r Â, clip(r, 1 − ε, 1 + ε) Â) and its derivative with
+// respect to log π_θ(a|s) (= r · ds/dr, as r = exp(log π_θ − log π_old)).
+struct PpoSurrogate {
+  double value = 0.0;
+  double d_log_prob = 0.0;
+};
+// A replacement for the clip variant's per-sample surrogate (exercise 21 plugs its own in):
+// called with (r, Â, ε) for every sample of every minibatch.
+using PpoClipSurrogate =
+    std::function<PpoSurrogate(double ratio, double advantage, double epsilon)>;
+
 struct PpoOptions {
   std::string environment = "CartPole-v1";   // an id of make_control_environment
   bool continuous_actions = false;           // Gaussian policy with step_continuous (Pendulum)
@@ -89,6 +101,9 @@ struct PpoOptions {
   bool normalize_advantages = true;     // per minibatch
   double initial_log_std = 0.0;         // continuous: in [−20, 2]
   double policy_output_scale = 0.01;    // in (0, 1], see StochasticPolicyOptions
+  // Empty (the default): ppo_clip_objective and ppo_clip_objective_gradient · r. Set: this
+  // function gives the clip variant's s and ds/d log π instead.
+  PpoClipSurrogate clip_surrogate = {};
 };
 
 // The loss of one minibatch.

@@ -66,19 +66,19 @@ CorridorFigure corridor_figure(int episodes, int runs, std::uint64_t seed) {
   return f;
 }
 
-ClipFigure clip_figure(double epsilon) {
+ClipFigure clip_figure(double epsilon, const ClipFunction& objective,
+                       const ClipFunction& gradient) {
   ClipFigure f;
   for (int i = 0; i <= 200; ++i) {
     const double ratio = i / 100.0;
     f.ratio.push_back(ratio);
-    f.plus.push_back(deep::ppo_clip_objective(ratio, 1.0, epsilon));
-    f.minus.push_back(deep::ppo_clip_objective(ratio, -1.0, epsilon));
+    f.plus.push_back(objective(ratio, 1.0, epsilon));
+    f.minus.push_back(objective(ratio, -1.0, epsilon));
   }
   for (const auto& [ratio, a] :
        {std::pair{1.5, 1.0}, std::pair{1.1, 1.0}, std::pair{0.5, 1.0}, std::pair{0.5, -1.0},
         std::pair{0.9, -1.0}, std::pair{1.5, -1.0}}) {
-    f.rows.push_back({ratio, a, deep::ppo_clip_objective(ratio, a, epsilon),
-                      deep::ppo_clip_objective_gradient(ratio, a, epsilon)});
+    f.rows.push_back({ratio, a, objective(ratio, a, epsilon), gradient(ratio, a, epsilon)});
   }
   return f;
 }
@@ -157,6 +157,36 @@ struct Settings {
 enum Stream : std::uint64_t { kReinforce = 0, kBaseline = 1, kA2c = 2, kPpo = 3, kTest = 1000 };
 
 using rl::cli::number;
+
+}  // namespace
+
+rl::lessons::CartPolePpo rl::lessons::cartpole_ppo(rl::cli::Output& out,
+                                                   const CartPolePpoSettings& settings) {
+  const std::uint64_t seed =
+      rl::derive_seed(settings.seed, static_cast<std::uint64_t>(settings.seed_number - 1));
+  rl::deep::PpoOptions o;
+  o.gamma = settings.gamma;
+  o.clip_epsilon = settings.clip_epsilon;
+  o.total_steps = settings.steps;
+  o.clip_surrogate = settings.clip_surrogate;
+  Rng rng = rl::make_rng(seed, kPpo);
+  CartPolePpo result;
+  result.ppo = std::make_unique<rl::deep::Ppo>(o, rng);
+  CartPole test_env;
+  const int every = settings.eval_every;
+  result.run = rl::cli::run_policy_training(out, *result.ppo, test_env, rng,
+                                            {.epochs = (settings.steps + every - 1) / every,
+                                             .steps_per_epoch = every,
+                                             .test_episodes = settings.eval_episodes,
+                                             .test_seed = rl::derive_seed(seed, kTest),
+                                             .stop_at_score = settings.stop_at,
+                                             .csv_path = {}},
+                                            "CartPole-v1", true,
+                                            fmt::format("ppo-seed{}", settings.seed_number));
+  return result;
+}
+
+namespace {
 
 // ---------------------------------------------------------------------------------------------
 // 1. The short corridor
@@ -337,23 +367,18 @@ CartPoleRuns train_cartpole(rl::cli::Output& out, const Settings& s, int seed_nu
                                      "CartPole-v1", true, fmt::format("a2c-seed{}", seed_number)));
   }
   {
-    rl::deep::PpoOptions o;
-    o.gamma = s.gamma;
-    o.clip_epsilon = s.clip_epsilon;
-    const int steps = quick ? 2000 : s.ppo_steps;
-    o.total_steps = steps;
-    Rng rng = rl::make_rng(seed, kPpo);
-    all.ppo = std::make_unique<rl::deep::Ppo>(o, rng);
-    CartPole test_env;
-    all.runs.push_back(
-        rl::cli::run_policy_training(out, *all.ppo, test_env, rng,
-                                     {.epochs = (steps + every_steps - 1) / every_steps,
-                                      .steps_per_epoch = every_steps,
-                                      .test_episodes = test_episodes,
-                                      .test_seed = test_seed,
-                                      .stop_at_score = stop_at,
-                                      .csv_path = {}},
-                                     "CartPole-v1", true, fmt::format("ppo-seed{}", seed_number)));
+    rl::lessons::CartPolePpo ppo =
+        rl::lessons::cartpole_ppo(out, {.steps = quick ? 2000 : s.ppo_steps,
+                                        .eval_every = every_steps,
+                                        .eval_episodes = test_episodes,
+                                        .gamma = s.gamma,
+                                        .clip_epsilon = s.clip_epsilon,
+                                        .stop_at = stop_at,
+                                        .seed = out.seed(),
+                                        .seed_number = seed_number,
+                                        .clip_surrogate = {}});
+    all.runs.push_back(std::move(ppo.run));
+    all.ppo = std::move(ppo.ppo);
   }
   return all;
 }
@@ -528,14 +553,15 @@ void print_cartpole(rl::cli::Output& out, const Settings& s) {
 // ---------------------------------------------------------------------------------------------
 // 3. PPO's clipped objective
 
-void print_clip(rl::cli::Output& out, const Settings& s) {
-  const double eps = s.clip_epsilon;
+}  // namespace
+
+void rl::lessons::print_clip_figure(rl::cli::Output& out, const ClipFigure& f, double eps) {
+  using rl::cli::number;
   out.heading("PPO's clipped surrogate objective - Schulman et al. 2017, Figure 1",
               fmt::format("one sample's term of L^CLIP against the probability ratio r, for a "
                           "positive and a negative advantage, epsilon = {}",
                           number(eps)));
   out.formula("L^CLIP(r) = min( r A, clip(r, 1 - eps, 1 + eps) A )      (PPO paper, eq. 7)");
-  const rl::lessons::ClipFigure f = rl::lessons::clip_figure(eps);
   out.chart({{.name = "A = +1", .y = f.plus, .x = f.ratio},
              {.name = "A = -1", .y = f.minus, .x = f.ratio}},
             {.title = "L^CLIP against r = pi(a|s) / pi_old(a|s)",
@@ -560,6 +586,12 @@ void print_clip(rl::cli::Output& out, const Settings& s) {
       "On the other side (r < {1} with A > 0, r > {0} with A < 0) the min keeps the unclipped "
       "term, so a step that made things worse is still corrected.",
       number(1 + eps), number(1 - eps)));
+}
+
+namespace {
+
+void print_clip(rl::cli::Output& out, const Settings& s) {
+  rl::lessons::print_clip_figure(out, rl::lessons::clip_figure(s.clip_epsilon), s.clip_epsilon);
 }
 
 // ---------------------------------------------------------------------------------------------

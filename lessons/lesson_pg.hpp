@@ -4,9 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "deep/ppo.hpp"
 #include "deep/reinforce.hpp"
 #include "lessons/cli/policy_training.hpp"
 
@@ -45,7 +49,32 @@ struct ClipFigure {
   std::vector<double> minus;  // L^CLIP for A = −1
   std::vector<ClipRow> rows;  // the table's samples
 };
-ClipFigure clip_figure(double epsilon);
+// f(ratio, advantage, epsilon): the objective L^CLIP, or its derivative dL^CLIP/dr.
+using ClipFunction = std::function<double(double ratio, double advantage, double epsilon)>;
+ClipFigure clip_figure(double epsilon, const ClipFunction& objective = deep::ppo_clip_objective,
+                       const ClipFunction& gradient = deep::ppo_clip_objective_gradient);
+// Section 3 of the lesson for a figure: its heading, the chart, the table and what to notice.
+void print_clip_figure(cli::Output& out, const ClipFigure& figure, double epsilon);
+
+// PPO-clip on CartPole-v1 as the lesson's CartPole section trains it (the PPO paper's
+// Algorithm 1 with deep::PpoOptions' defaults, total_steps = steps), tested every eval_every
+// steps.
+struct CartPolePpoSettings {
+  int steps = 200000;  // rounded up to whole eval_every intervals
+  int eval_every = 10000;
+  int eval_episodes = 100;
+  double gamma = 0.99;
+  double clip_epsilon = 0.2;
+  double stop_at = 475.0;  // stop after the first test mean at or above this; infinity: never
+  std::uint64_t seed = 1;  // --seed: seed number k trains from derive_seed(seed, k − 1)
+  int seed_number = 1;
+  deep::PpoClipSurrogate clip_surrogate = {};  // empty: the toolkit's (deep::PpoOptions)
+};
+struct CartPolePpo {
+  cli::PolicyRun run;
+  std::unique_ptr<deep::Ppo> ppo;  // the trained learner
+};
+CartPolePpo cartpole_ppo(cli::Output& out, const CartPolePpoSettings& settings);
 
 // CartPole: the training episodes before the first test checkpoint at or above `threshold` (the
 // sum of the epochs' train_episodes up to it), or −1.
