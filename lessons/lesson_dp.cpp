@@ -181,12 +181,17 @@ std::string grid_as_table(const FiniteMdp& mdp, const std::vector<double>& cells
   return rl::text::render(table, style);
 }
 
+}  // namespace
+
+// The pictures of v and of the greedy actions, exported through lesson_dp.hpp.
+namespace rl::lessons {
+
 // v on the grid, with fewer decimals on wide grids (cliff walking, the windy gridworld) so that
 // it fits 100 columns, as a table when even whole numbers do not fit, and summarised (shape,
 // range, a down-sampled heat view) when the table does not fit either.
 // With --csv, v is also written as <title>.csv, one row per state drawn, at full precision.
-std::string value_grid(const FiniteMdp& mdp, const Values& v, const std::string& title,
-                       int precision, rl::cli::Output& out) {
+std::string value_grid(const rl::mdp::FiniteMdp& mdp, const rl::mdp::Values& v,
+                       const std::string& title, int precision, rl::cli::Output& out) {
   const rl::text::Style& style = out.style();
   out.grid_csv(title, rl::cli::value_cells(mdp, v));
   const std::vector<double> cells = rl::cli::values_on_grid(mdp, v);
@@ -200,19 +205,19 @@ std::string value_grid(const FiniteMdp& mdp, const Values& v, const std::string&
     std::string grid = rl::text::render_value_grid(
         shape, cells,
         {.title = title, .precision = p, .heat = true, .cell_width = 0, .limits = {0, 0}}, style);
-    if (block_width(grid) <= 100) return grid;
+    if (rl::cli::block_width(grid) <= 100) return grid;
   }
   for (int p = precision; p >= 0; --p) {
     std::string table = grid_as_table(mdp, cells, title, p, style);
-    if (block_width(table) <= 100) return table;
+    if (rl::cli::block_width(table) <= 100) return table;
   }
   return rl::text::render_value_summary(shape, cells, title, limits, style);
 }
 
 // The actions on the grid as arrows (ties: several), or a summary when the grid is too wide.
 // With --csv, also written as <title>.csv: π(a|s) uniform over each state's actions.
-std::string arrow_grid(const FiniteMdp& mdp, const ActionSets& actions, const std::string& title,
-                       rl::cli::Output& out) {
+std::string arrow_grid(const rl::mdp::FiniteMdp& mdp, const rl::tabular::ActionSets& actions,
+                       const std::string& title, rl::cli::Output& out) {
   const rl::text::Style& style = out.style();
   const std::vector<std::uint16_t> arrows = rl::cli::arrows_on_grid(mdp, to_lists(actions));
   out.grid_csv(title, rl::cli::policy_cells(mdp, arrows));
@@ -220,6 +225,13 @@ std::string arrow_grid(const FiniteMdp& mdp, const ActionSets& actions, const st
   return rl::text::render_policy_grid(rl::cli::grid_shape(mdp), arrows, title, style,
                                       {.max_width = 100, .max_height = 200});
 }
+
+}  // namespace rl::lessons
+
+namespace {
+
+using rl::lessons::arrow_grid;
+using rl::lessons::value_grid;
 
 // Whether every action is a move the arrow grids can draw (up, down_left, stay, ...).
 bool arrows_drawable(const FiniteMdp& mdp) {
@@ -358,15 +370,7 @@ void section_evaluation(const Context& c, const FiniteMdp& mdp, double gamma, bo
       mdp, {.gamma = gamma, .theta = theta, .find_first_optimal = book}, watch);
 
   if (mdp.grid() && arrows_drawable(mdp) && mdp.num_states() <= 64) {
-    // The book's two columns: v_k on the left, the greedy policy w.r.t. v_k on its right.
-    for (const rl::lessons::EvaluationSnapshot& snap : fig.snapshots) {
-      const int precision = snap.k.size() == 1 && snap.k != "∞" ? 2 : 1;
-      print_blocks(c,
-                   {value_grid(mdp, snap.values, "v_k for " + snap.title, precision, c.out),
-                    arrow_grid(mdp, snap.greedy, "greedy policy w.r.t. v_" + snap.k, c.out)},
-                   4);
-      c.line();
-    }
+    rl::lessons::print_evaluation_snapshots(c.out, mdp, fig.snapshots);
   } else if (mdp.grid()) {
     const rl::lessons::EvaluationSnapshot& last = fig.snapshots.back();
     print_blocks(c, {value_grid(mdp, last.values, last.title, 1, c.out)});
@@ -501,64 +505,7 @@ void section_gambler(const Context& c) {
   c.formula(
       "v_{k+1}(s) = max_stake [ p_h v_k(s + stake) + (1 − p_h) v_k(s − stake) ]      (eq. 4.10)");
   const rl::lessons::GamblerFigure fig = rl::lessons::gambler_figure(settings);
-  std::vector<double> capital;
-  for (int s = 1; s < 100; ++s) capital.push_back(s);
-  std::vector<rl::text::Series> series;
-  for (std::size_t i = 0; i < fig.sweeps.size(); ++i) {
-    const int k = fig.sweeps[i].sweep;
-    series.push_back({.name = i + 1 == fig.sweeps.size() ? fmt::format("final (sweep {})", k)
-                                                         : fmt::format("sweep {}", k),
-                      .y = fig.sweeps[i].values,
-                      .x = capital});
-  }
-  c.out.chart(series, {.title = "Value estimates v_k(s) after sweeps 1, 2, 3, 32 and the last",
-                       .x_label = "capital",
-                       .y_label = "",
-                       .width = 96,
-                       .height = 14});
-
-  std::vector<double> smallest;
-  std::string examples;
-  int shown = 0;
-  for (State s = 1; s < 100; ++s) {
-    if (fig.stakes[s].size() > 1 && ++shown <= 3) {
-      examples += fmt::format("{}${}: {{{}}}", examples.empty() ? "" : ", ", s,
-                              action_list(mdp, fig.stakes[s]));
-    }
-    smallest.push_back(fig.smallest_stake[static_cast<std::size_t>(s)]);
-  }
-  // The lower panel of Figure 4.3: the stake against the capital, as a chart (the shape) and as
-  // a 10 × 10 table (the numbers; row r, column c is capital 10r + c).
-  c.out.chart({{.name = "smallest optimal stake", .y = smallest, .x = capital}},
-              {.title = "Final policy: the smallest optimal stake for each capital",
-               .x_label = "capital",
-               .y_label = "stake",
-               .width = 96,
-               .height = 12,
-               .y_min = 0.0,
-               .y_max = 50.0});
-  rl::text::Table table;
-  table.title = "The same policy as numbers: capital = row + column";
-  table.row_label_header = "capital";
-  for (int column = 0; column < 10; ++column) table.columns.push_back(fmt::format("+{}", column));
-  table.default_precision = 0;
-  for (int row = 0; row < 100; row += 10) {
-    std::vector<rl::text::Cell> cells;
-    for (int column = 0; column < 10; ++column) {
-      const int s = row + column;
-      if (s >= 1 && s <= 99) {
-        cells.emplace_back(smallest[static_cast<std::size_t>(s - 1)]);
-      } else {
-        cells.emplace_back(std::monostate{});
-      }
-    }
-    table.add_row(std::to_string(row), std::move(cells));
-  }
-  c.out.table(table);
-  c.line(fmt::format("  v*(50) = {:.6f} = p_h     v*(25) = {:.6f} = p_h²     v*(75) = {:.6f}",
-                     fig.values[50], fig.values[25], fig.values[75]));
-  c.line(fmt::format("  {} of 99 capitals have more than one optimal stake, e.g. {}", fig.several,
-                     examples));
+  rl::lessons::print_gambler_figure(c.out, mdp, fig);
   c.line();
   c.notice(
       "the optimal stakes are not unique: where several stakes give the same v* (to 1e-9) every "
@@ -845,6 +792,87 @@ int move_of(const FiniteMdp& mdp, const TabularPolicy& pi, State s, int max_move
 }
 
 }  // namespace
+
+// --- Printing ---------------------------------------------------------------------------------
+
+// Figure 4.1's two columns: v_k on the left, the greedy policy w.r.t. v_k on its right.
+void print_evaluation_snapshots(cli::Output& out, const mdp::FiniteMdp& mdp,
+                                const std::vector<EvaluationSnapshot>& snapshots) {
+  for (const EvaluationSnapshot& snap : snapshots) {
+    const int precision = snap.k.size() == 1 && snap.k != "∞" ? 2 : 1;
+    rl::cli::print_blocks(out,
+                          {value_grid(mdp, snap.values, "v_k for " + snap.title, precision, out),
+                           arrow_grid(mdp, snap.greedy, "greedy policy w.r.t. v_" + snap.k, out)},
+                          {.gap = 4});
+    out.line(rl::text::styled_text("", out.style()));
+  }
+}
+
+// Figure 4.3: the value estimates of the sweeps, the final policy (its smallest optimal stakes) as
+// a chart and a table, v* at $25, $50 and $75, and the capitals with several optimal stakes.
+void print_gambler_figure(cli::Output& out, const mdp::FiniteMdp& mdp, const GamblerFigure& fig) {
+  auto line = [&out](const std::string& text) {
+    out.line(rl::text::styled_text(text, out.style()));
+  };
+  std::vector<double> capital;
+  for (int s = 1; s < 100; ++s) capital.push_back(s);
+  std::vector<rl::text::Series> series;
+  for (std::size_t i = 0; i < fig.sweeps.size(); ++i) {
+    const int k = fig.sweeps[i].sweep;
+    series.push_back({.name = i + 1 == fig.sweeps.size() ? fmt::format("final (sweep {})", k)
+                                                         : fmt::format("sweep {}", k),
+                      .y = fig.sweeps[i].values,
+                      .x = capital});
+  }
+  out.chart(series, {.title = "Value estimates v_k(s) after sweeps 1, 2, 3, 32 and the last",
+                     .x_label = "capital",
+                     .y_label = "",
+                     .width = 96,
+                     .height = 14});
+
+  std::vector<double> smallest;
+  std::string examples;
+  int shown = 0;
+  for (rl::State s = 1; s < 100; ++s) {
+    if (fig.stakes[s].size() > 1 && ++shown <= 3) {
+      examples += fmt::format("{}${}: {{{}}}", examples.empty() ? "" : ", ", s,
+                              action_list(mdp, fig.stakes[s]));
+    }
+    smallest.push_back(fig.smallest_stake[static_cast<std::size_t>(s)]);
+  }
+  // The lower panel of Figure 4.3: the stake against the capital, as a chart (the shape) and as
+  // a 10 × 10 table (the numbers; row r, column c is capital 10r + c).
+  out.chart({{.name = "smallest optimal stake", .y = smallest, .x = capital}},
+            {.title = "Final policy: the smallest optimal stake for each capital",
+             .x_label = "capital",
+             .y_label = "stake",
+             .width = 96,
+             .height = 12,
+             .y_min = 0.0,
+             .y_max = 50.0});
+  rl::text::Table table;
+  table.title = "The same policy as numbers: capital = row + column";
+  table.row_label_header = "capital";
+  for (int column = 0; column < 10; ++column) table.columns.push_back(fmt::format("+{}", column));
+  table.default_precision = 0;
+  for (int row = 0; row < 100; row += 10) {
+    std::vector<rl::text::Cell> cells;
+    for (int column = 0; column < 10; ++column) {
+      const int s = row + column;
+      if (s >= 1 && s <= 99) {
+        cells.emplace_back(smallest[static_cast<std::size_t>(s - 1)]);
+      } else {
+        cells.emplace_back(std::monostate{});
+      }
+    }
+    table.add_row(std::to_string(row), std::move(cells));
+  }
+  out.table(table);
+  line(fmt::format("  v*(50) = {:.6f} = p_h     v*(25) = {:.6f} = p_h²     v*(75) = {:.6f}",
+                   fig.values[50], fig.values[25], fig.values[75]));
+  line(fmt::format("  {} of 99 capitals have more than one optimal stake, e.g. {}", fig.several,
+                   examples));
+}
 
 // --- Section 1 ---------------------------------------------------------------------------------
 

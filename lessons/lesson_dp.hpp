@@ -11,6 +11,10 @@
 #include "mdp/jacks_car_rental.hpp"
 #include "tabular/dp_types.hpp"
 
+namespace rl::cli {
+class Output;
+}  // namespace rl::cli
+
 namespace rl::lessons {
 
 // One sweep of an iterative method as a trace sees it: v_{k−1} before, v_k after.
@@ -60,6 +64,19 @@ struct EvaluationFigure {
 EvaluationFigure policy_evaluation_figure(const mdp::FiniteMdp& mdp,
                                           const EvaluationSettings& settings,
                                           const SweepTrace& trace = {});
+
+// The lesson's pictures of v and of a set of actions per state on the grid, as blocks of text to
+// print side by side (rl::cli::print_blocks). v: a heat grid, with fewer decimals when it is too
+// wide for 100 columns (then a table, then a summary); the actions: arrows, several for ties.
+// With --csv each is also written as <title>.csv.
+std::string value_grid(const mdp::FiniteMdp& mdp, const mdp::Values& v, const std::string& title,
+                       int precision, cli::Output& out);
+std::string arrow_grid(const mdp::FiniteMdp& mdp, const tabular::ActionSets& actions,
+                       const std::string& title, cli::Output& out);
+
+// Figure 4.1's two columns, one row per snapshot: v_k and the greedy policy w.r.t. v_k.
+void print_evaluation_snapshots(cli::Output& out, const mdp::FiniteMdp& mdp,
+                                const std::vector<EvaluationSnapshot>& snapshots);
 
 // --- v* and π* by a method chosen by name -----------------------------------------------------
 
@@ -155,6 +172,11 @@ struct GamblerFigure {
 };
 
 GamblerFigure gambler_figure(const GamblerSettings& settings = {});
+
+// Figure 4.3 as the lesson prints it: the value estimates of fig.sweeps, the final policy (the
+// smallest optimal stake of each capital) as a chart and a table, v* at $50, $25 and $75, and the
+// capitals with several optimal stakes. `mdp` is the gambler's problem with goal 100.
+void print_gambler_figure(cli::Output& out, const mdp::FiniteMdp& mdp, const GamblerFigure& fig);
 
 // --- Section 5: Jack's car rental (S&B Example 4.2, Figure 4.2) ---
 
