@@ -249,50 +249,7 @@ void print_snapshots(rl::cli::Output& out, const Settings& s, double gamma) {
   }
   const rl::lessons::WalkSnapshots w = rl::lessons::walk_snapshots(
       {.alpha = s.alpha, .gamma = gamma, .episodes = s.episodes, .seed = out.seed()}, observers);
-  const std::vector<int>& marks = w.episodes;
-
-  std::vector<rl::text::Series> series;
-  auto line_of = [&](const std::string& name, const Values& v) {
-    rl::text::Series line{.name = name, .y = {}, .x = {}};
-    for (State x = 1; x + 1 < n; ++x) {
-      line.x.push_back(x);
-      line.y.push_back(v(x));
-    }
-    return line;
-  };
-  for (std::size_t m = 0; m < marks.size(); ++m) {
-    series.push_back(line_of(
-        marks[m] == 1 ? "after 1 episode" : fmt::format("after {} episodes", marks[m]), w.td[m]));
-  }
-  series.push_back(line_of("true values", w.truth));
-  std::string after;
-  for (std::size_t m = 0; m < marks.size(); ++m) {
-    after += fmt::format("{}{}", m == 0 ? "" : (m + 1 == marks.size() ? " and " : ", "), marks[m]);
-  }
-  out.chart(series, {.title = fmt::format("TD(0) estimates after {} episodes (S&B Example 6.2, "
-                                          "left)",
-                                          after),
-                     .x_label = "state (1 = A ... 5 = E)",
-                     .y_label = "estimated value",
-                     .height = 12});
-
-  rl::text::Table table;
-  table.title = "Estimated values of the random walk (Example 6.2)";
-  table.row_label_header = "state";
-  table.columns = {"true"};
-  for (const int k : marks) table.columns.push_back(fmt::format("TD {}", k));
-  for (const int k : marks) table.columns.push_back(fmt::format("MC {}", k));
-  for (State x = 1; x + 1 < n; ++x) {
-    std::vector<rl::text::Cell> row = {w.truth(x)};
-    for (const Values& v : w.td) row.emplace_back(v(x));
-    for (const Values& v : w.mc) row.emplace_back(v(x));
-    table.add_row(walk.state_name(x), std::move(row));
-  }
-  std::vector<rl::text::Cell> rms = {0.0};
-  for (const Values& v : w.td) rms.emplace_back(rms_error(walk, v, w.truth));
-  for (const Values& v : w.mc) rms.emplace_back(rms_error(walk, v, w.truth));
-  table.add_row("RMS", std::move(rms));
-  out.table(table);
+  rl::lessons::print_walk_estimates(out, w);
   out.notice(
       "after the first episode TD(0) has changed one value only: its TD error R + V(S') - V(S) "
       "is 0 while both estimates are 0.5, so only the state next to the exit moves (by alpha "
@@ -316,25 +273,7 @@ void print_rms_curves(rl::cli::Output& out, const Settings& s, double gamma) {
                                                                              .gamma = gamma,
                                                                              .seed = out.seed(),
                                                                              .threads = s.threads});
-  std::vector<rl::text::Series> series;
-  rl::text::Table table;
-  table.title = fmt::format("RMS error after k episodes, mean of {} runs", s.runs);
-  table.row_label_header = "method";
-  const std::vector<int> shown = marks_up_to({0, 1, 10, 25, 50, 75, 100}, s.episodes);
-  for (const int k : shown) table.columns.push_back(fmt::format("k = {}", k));
-  for (const rl::lessons::RmsCurve& curve : curves) {
-    rl::text::Series line{.name = curve.name, .y = curve.rms, .x = {}};
-    for (std::size_t e = 0; e < curve.rms.size(); ++e) line.x.push_back(static_cast<double>(e));
-    series.push_back(std::move(line));
-    std::vector<rl::text::Cell> row;
-    for (const int k : shown) row.emplace_back(curve.rms[static_cast<std::size_t>(k)]);
-    table.add_row(curve.name, std::move(row));
-  }
-  out.chart(series, {.title = "Empirical RMS error, averaged over states and runs (S&B Example "
-                              "6.2, right)",
-                     .x_label = "walks / episodes",
-                     .y_label = "RMS error"});
-  out.table(table);
+  rl::lessons::print_rms_curve_chart(out, curves, s.runs, s.episodes);
   out.pause("Example 6.2");
   out.notice(
       "TD is below MC at every step size here: TD(0) uses the estimate of the next state, which "
@@ -409,8 +348,85 @@ rl::text::Cell rms_cell(double rms) {
   return std::string("> 10");  // NaN too: inf − inf after an overflow
 }
 
-void print_parameter_chart(rl::cli::Output& out, const AlphaSweep& sweep, const std::string& title,
-                           const std::string& table_title) {
+}  // namespace
+
+// Example 6.2 (left): the TD(0) estimates after each snapshot as a chart, and both methods' in a
+// table with their RMS errors.
+void rl::lessons::print_walk_estimates(rl::cli::Output& out, const WalkSnapshots& w) {
+  const FiniteMdp walk = rl::mdp::random_walk();
+  const int n = walk.num_states();
+  const std::vector<int>& marks = w.episodes;
+
+  std::vector<rl::text::Series> series;
+  auto line_of = [&](const std::string& name, const Values& v) {
+    rl::text::Series line{.name = name, .y = {}, .x = {}};
+    for (State x = 1; x + 1 < n; ++x) {
+      line.x.push_back(x);
+      line.y.push_back(v(x));
+    }
+    return line;
+  };
+  for (std::size_t m = 0; m < marks.size(); ++m) {
+    series.push_back(line_of(
+        marks[m] == 1 ? "after 1 episode" : fmt::format("after {} episodes", marks[m]), w.td[m]));
+  }
+  series.push_back(line_of("true values", w.truth));
+  std::string after;
+  for (std::size_t m = 0; m < marks.size(); ++m) {
+    after += fmt::format("{}{}", m == 0 ? "" : (m + 1 == marks.size() ? " and " : ", "), marks[m]);
+  }
+  out.chart(series, {.title = fmt::format("TD(0) estimates after {} episodes (S&B Example 6.2, "
+                                          "left)",
+                                          after),
+                     .x_label = "state (1 = A ... 5 = E)",
+                     .y_label = "estimated value",
+                     .height = 12});
+
+  rl::text::Table table;
+  table.title = "Estimated values of the random walk (Example 6.2)";
+  table.row_label_header = "state";
+  table.columns = {"true"};
+  for (const int k : marks) table.columns.push_back(fmt::format("TD {}", k));
+  for (const int k : marks) table.columns.push_back(fmt::format("MC {}", k));
+  for (State x = 1; x + 1 < n; ++x) {
+    std::vector<rl::text::Cell> row = {w.truth(x)};
+    for (const Values& v : w.td) row.emplace_back(v(x));
+    for (const Values& v : w.mc) row.emplace_back(v(x));
+    table.add_row(walk.state_name(x), std::move(row));
+  }
+  std::vector<rl::text::Cell> rms = {0.0};
+  for (const Values& v : w.td) rms.emplace_back(rms_error(walk, v, w.truth));
+  for (const Values& v : w.mc) rms.emplace_back(rms_error(walk, v, w.truth));
+  table.add_row("RMS", std::move(rms));
+  out.table(table);
+}
+
+// Example 6.2 (right): the RMS curves as a chart, and a table of them at a few episodes.
+void rl::lessons::print_rms_curve_chart(rl::cli::Output& out, const std::vector<RmsCurve>& curves,
+                                        int runs, int episodes) {
+  std::vector<rl::text::Series> series;
+  rl::text::Table table;
+  table.title = fmt::format("RMS error after k episodes, mean of {} runs", runs);
+  table.row_label_header = "method";
+  const std::vector<int> shown = marks_up_to({0, 1, 10, 25, 50, 75, 100}, episodes);
+  for (const int k : shown) table.columns.push_back(fmt::format("k = {}", k));
+  for (const rl::lessons::RmsCurve& curve : curves) {
+    rl::text::Series line{.name = curve.name, .y = curve.rms, .x = {}};
+    for (std::size_t e = 0; e < curve.rms.size(); ++e) line.x.push_back(static_cast<double>(e));
+    series.push_back(std::move(line));
+    std::vector<rl::text::Cell> row;
+    for (const int k : shown) row.emplace_back(curve.rms[static_cast<std::size_t>(k)]);
+    table.add_row(curve.name, std::move(row));
+  }
+  out.chart(series, {.title = "Empirical RMS error, averaged over states and runs (S&B Example "
+                              "6.2, right)",
+                     .x_label = "walks / episodes",
+                     .y_label = "RMS error"});
+  out.table(table);
+}
+
+void rl::lessons::print_parameter_chart(rl::cli::Output& out, const AlphaSweep& sweep,
+                                        const std::string& title, const std::string& table_title) {
   std::vector<rl::text::Series> series;
   for (std::size_t p = 0; p < sweep.names.size(); ++p) {
     series.push_back({.name = sweep.names[p], .y = sweep.rms[p], .x = sweep.alphas});
@@ -433,6 +449,8 @@ void print_parameter_chart(rl::cli::Output& out, const AlphaSweep& sweep, const 
   out.table(table);
 }
 
+namespace {
+
 // α = 0.05, 0.10, ..., 1 (0.1, 0.2, ..., 1 with --quick).
 std::vector<double> lesson_alphas(const rl::cli::Output& out) {
   return rl::lessons::alpha_grid(out.quick() ? 10 : 20);
@@ -452,9 +470,10 @@ void print_n_step(rl::cli::Output& out, const Settings& s, double gamma) {
   out.formula(
       "G_{t:t+n} = R_{t+1} + gamma R_{t+2} + ... + gamma^{n-1} R_{t+n} + gamma^n V(S_{t+n})   "
       "(7.1)\n    V(S_t) <- V(S_t) + alpha [ G_{t:t+n} - V(S_t) ]   (7.2)");
-  print_parameter_chart(out, rl::lessons::n_step_figure(settings),
-                        "n-step TD: average RMS error over the first 10 episodes (S&B Figure 7.2)",
-                        "n-step TD: mean RMS, first 10 episodes");
+  rl::lessons::print_parameter_chart(
+      out, rl::lessons::n_step_figure(settings),
+      "n-step TD: average RMS error over the first 10 episodes (S&B Figure 7.2)",
+      "n-step TD: mean RMS, first 10 episodes");
   out.pause("Figure 7.2");
   out.notice(
       "an intermediate n is best: n = 1 (TD(0)) propagates the final reward back one state per "
@@ -477,10 +496,11 @@ void print_td_lambda(rl::cli::Output& out, const Settings& s, double gamma) {
                                              .seed = out.seed(),
                                              .threads = s.threads};
   const rl::lessons::LambdaFigure f = rl::lessons::td_lambda_figure(settings);
-  print_parameter_chart(out, f.accumulating,
-                        "TD(lambda), accumulating traces: average RMS error over the first 10 "
-                        "episodes (S&B Figure 12.6)",
-                        "TD(lambda), accumulating traces: mean RMS, first 10 episodes");
+  rl::lessons::print_parameter_chart(
+      out, f.accumulating,
+      "TD(lambda), accumulating traces: average RMS error over the first 10 "
+      "episodes (S&B Figure 12.6)",
+      "TD(lambda), accumulating traces: mean RMS, first 10 episodes");
 
   rl::text::Table best;
   best.title = "The best alpha for each lambda, by trace kind";

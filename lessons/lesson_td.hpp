@@ -17,6 +17,10 @@
 #include "mdp/trajectory.hpp"
 #include "tabular/td_common.hpp"
 
+namespace rl::cli {
+class Output;
+}
+
 namespace rl::lessons {
 
 // ---------------------------------------------------------------------------------------------
@@ -50,6 +54,9 @@ struct WalkSnapshotObservers {
 // Both methods learn from the same episodes.
 WalkSnapshots walk_snapshots(const WalkSnapshotSettings& settings,
                              const WalkSnapshotObservers& observers = {});
+// Prints them as lesson-td does: the TD(0) estimates at each snapshot beside the true values (a
+// chart), then a table of both methods' estimates and RMS errors.
+void print_walk_estimates(cli::Output& out, const WalkSnapshots& w);
 
 // sqrt of the mean squared error over the non-terminal states (S&B's "RMS error, averaged over
 // states").
@@ -85,6 +92,10 @@ struct RmsCurve {
 };
 
 std::vector<RmsCurve> rms_curves(const RmsCurveSettings& settings);
+// Prints them as lesson-td does: a chart of the curves, then a table of their values after a few
+// episodes (`runs` and `episodes`: the settings they were computed with).
+void print_rms_curve_chart(cli::Output& out, const std::vector<RmsCurve>& curves, int runs,
+                           int episodes);
 
 // ---------------------------------------------------------------------------------------------
 // S&B Figure 6.2: batch TD(0) and batch MC on the 5-state walk. After each episode, all episodes
@@ -139,6 +150,10 @@ struct NStepSettings {
 
 // n-step TD (7.2), S&B Figure 7.2.
 AlphaSweep n_step_figure(const NStepSettings& settings);
+// Prints a sweep as lesson-td does: a chart of RMS against α (one curve per n or λ) titled
+// `title`, then a table of the numbers titled `table_title` (> 10: the estimates blew up).
+void print_parameter_chart(cli::Output& out, const AlphaSweep& sweep, const std::string& title,
+                           const std::string& table_title);
 
 struct LambdaSettings {
   std::vector<double> lambdas = {0.0, 0.4, 0.8, 0.9, 0.95, 0.975, 0.99, 1.0};
