@@ -244,7 +244,10 @@ DqnUpdate Dqn::train_on(const ReplayBatch& batch) {
 void Dqn::compute_targets(const ReplayBatch& batch, Eigen::VectorXd& targets) {
   if (q_.cols() != batch.size()) resize_workspace(batch.size());
   forward_q(target_, batch.next_obs, next_q_target_);  // Q(s′, ·; θ⁻)
-  if (options_.double_dqn) {
+  if (options_.targets_function) {
+    forward_q(online_, batch.next_obs, next_q_online_);  // Q(s′, ·; θ), for it to ignore or use
+    options_.targets_function(batch, next_q_online_, next_q_target_, targets);
+  } else if (options_.double_dqn) {
     forward_q(online_, batch.next_obs, next_q_online_);  // Q(s′, ·; θ)
     double_dqn_targets(batch, next_q_online_, next_q_target_, targets);
   } else {

@@ -65,6 +65,12 @@ namespace rl::deep {
 
 enum class DqnLoss { huber, mse };
 
+// A replacement for the targets (exercise 18 plugs its own in): y_j of a batch from
+// Q(s′_j, ·; θ) (next_q_online) and Q(s′_j, ·; θ⁻) (next_q_target), A×B each; y has B entries.
+using DqnTargetsFunction =
+    std::function<void(const ReplayBatch& batch, const Eigen::MatrixXd& next_q_online,
+                       const Eigen::MatrixXd& next_q_target, Eigen::VectorXd& y)>;
+
 // The defaults are settings for CartPole-v1 within the usual ranges (Adam 2.5e-4 … 1e-3, replay
 // 50k–100k, target copy every 500–1000 steps, ε 1 → 0.05 over 10–20% of the steps, learning from
 // step 1000, one update of batch 64 per step). With them, greedy evaluation (100 episodes every
@@ -98,6 +104,9 @@ struct DqnOptions {
   PrioritizedReplayOptions per = {.beta_steps = 0};
   int n_step = 1;              // ≥ 1
   double adam_epsilon = 1e-8;  // > 0
+  // Empty (the default): dqn_targets, or double_dqn_targets. Set: this function computes the
+  // targets instead, given both networks' outputs on s′ (double_dqn is then not consulted).
+  DqnTargetsFunction targets_function = {};
 };
 
 // The dueling aggregation (Wang et al. 2016, eq. 9) for a batch: streams is (1 + A)×B with

@@ -47,6 +47,13 @@ constexpr double kSolved = 475.0;  // CartPole-v1 is solved at a greedy average 
 
 }  // namespace
 
+deep::DqnOptions lesson_dqn_agent(long long total_steps, bool quick) {
+  deep::DqnOptions o;
+  o.total_steps = total_steps;
+  o.learning_starts = quick ? 100 : 1000;
+  return o;
+}
+
 std::string dqn_variant_name(const deep::DqnOptions& o) {
   std::string name = o.double_dqn ? "Double DQN" : "DQN";
   if (o.dueling) name += " + dueling";
@@ -231,7 +238,7 @@ struct Settings {
 
 // The agent's options from the flags (the defaults are DqnOptions' own, tuned for CartPole).
 DqnOptions agent_options(const Settings& s, long long total_steps, bool quick) {
-  DqnOptions o;
+  DqnOptions o = rl::lessons::lesson_dqn_agent(total_steps, quick);
   o.learning_rate = s.lr;
   o.gamma = s.gamma;
   o.batch_size = s.batch;
@@ -240,8 +247,7 @@ DqnOptions agent_options(const Settings& s, long long total_steps, bool quick) {
   o.dueling = s.dueling;
   o.prioritized = s.per;
   o.n_step = s.n_step;
-  o.total_steps = total_steps;
-  o.learning_starts = std::max(quick ? 100 : 1000, s.batch);
+  o.learning_starts = std::max(o.learning_starts, s.batch);
   o.buffer_size = std::max(o.buffer_size, s.batch);
   return o;
 }
@@ -314,7 +320,10 @@ void print_learning_curve(rl::cli::Output& out, const rl::deep::DqnTrainingResul
        .y_max = 500.0});
 }
 
-void print_training(rl::cli::Output& out, const CartPoleDqnRun& run, int eval_episodes) {
+}  // namespace
+
+void rl::lessons::print_dqn_training(rl::cli::Output& out, const CartPoleDqnRun& run,
+                                     int eval_episodes) {
   const rl::deep::DqnTrainingResult& r = run.result;
   print_checkpoints(out, run, eval_episodes);
   print_learning_curve(out, r);
@@ -328,6 +337,8 @@ void print_training(rl::cli::Output& out, const CartPoleDqnRun& run, int eval_ep
           : std::string("  no checkpoint averaged >= 475"));
   out.line();
 }
+
+namespace {
 
 void print_final(rl::cli::Output& out, const rl::lessons::CartPoleEvaluation& final_evaluation) {
   const DqnEvaluation& e = final_evaluation.evaluation;
@@ -588,7 +599,7 @@ int run_lesson_dqn(int argc, char** argv) {
          .seed = out.seed()},
         std::ref(watch));
     watch.finish();
-    print_training(out, run, eval_episodes);
+    rl::lessons::print_dqn_training(out, run, eval_episodes);
     agent = std::move(run.agent);
     if (!s.save.empty()) {
       agent->save(s.save);

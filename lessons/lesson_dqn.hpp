@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "deep/dqn.hpp"
+#include "lessons/cli/lesson_app.hpp"
 
 namespace rl::lessons {
 
@@ -18,6 +19,10 @@ using DqnWatch = std::function<deep::DqnObservers(const std::string& run, long l
 
 // "DQN", "Double DQN", with " + dueling", " + PER" and " + n-step" for the extensions chosen.
 std::string dqn_variant_name(const deep::DqnOptions& options);
+
+// The agent lesson-dqn trains with its default flags: DqnOptions' defaults with the schedules
+// over total_steps, learning from step 1000 (100 with --quick).
+deep::DqnOptions lesson_dqn_agent(long long total_steps, bool quick);
 
 // ---- training with greedy checkpoints (Mnih et al. 2015, Algorithm 1) -------------------------
 
@@ -46,6 +51,10 @@ struct CartPoleDqnRun {
 
 // Trains a DQN on CartPole-v1 with greedy checkpoints.
 CartPoleDqnRun cartpole_dqn(const CartPoleDqnSettings& settings, const DqnWatch& watch = {});
+
+// The lesson's training section for a run: the checkpoints table, the learning curve, the steps
+// and the first checkpoint at 475.
+void print_dqn_training(cli::Output& out, const CartPoleDqnRun& run, int eval_episodes);
 
 // The options with the architecture of the network saved in `path` (deep/mlp.hpp's format): its
 // layer sizes, and the dueling head when it has one output more than CartPole's two actions.
