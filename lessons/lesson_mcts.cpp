@@ -169,10 +169,17 @@ void print_trace(rl::cli::Output& out, const Settings& settings) {
 }
 
 void print_children(rl::cli::Output& out, const Settings& settings) {
-  const TicTacToe game;
   rl::lessons::ChildrenSettings children{.c = settings.c, .seed = out.seed()};
   if (out.quick()) children.budgets.pop_back();
-  const rl::lessons::ChildrenFigure figure = rl::lessons::children_figure(children);
+  rl::lessons::print_children_figure(out, rl::lessons::children_figure(children),
+                                     settings.tree_depth);
+}
+
+}  // namespace
+
+void rl::lessons::print_children_figure(rl::cli::Output& out, const ChildrenFigure& figure,
+                                        int tree_depth) {
+  const TicTacToe game;
   out.heading("The root's children as the iterations grow",
               "Same position; visits concentrate on the edges 1 3 5 7, the moves that draw");
   for (const rl::lessons::ChildrenSnapshot& snapshot : figure.snapshots) {
@@ -191,13 +198,15 @@ void print_children(rl::cli::Output& out, const Settings& settings) {
   }
   out.heading("The tree", fmt::format("After {} iterations, to depth {}; the 3 most visited "
                                       "children of each node",
-                                      children.budgets.back(), settings.tree_depth));
+                                      figure.snapshots.back().iterations, tree_depth));
   out.print(rl::planning::render_tree(game, figure.tree,
-                                      {.depth = settings.tree_depth,
+                                      {.depth = tree_depth,
                                        .max_children = 3,
                                        .unicode = out.style().unicode,
                                        .show_prior = false}));
 }
+
+namespace {
 
 void print_convergence(rl::cli::Output& out, const Settings& settings) {
   rl::lessons::ConvergenceSettings convergence{

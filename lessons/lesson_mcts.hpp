@@ -15,6 +15,10 @@
 #include "planning/tic_tac_toe.hpp"
 #include "planning/tournament.hpp"
 
+namespace rl::cli {
+class Output;
+}  // namespace rl::cli
+
 namespace rl::lessons {
 
 using TicTacToeTree = planning::MctsTree<planning::TicTacToe::State>;
@@ -71,6 +75,10 @@ struct ChildrenFigure {
 };
 
 ChildrenFigure children_figure(const ChildrenSettings& settings);
+
+// The lesson's section on it: one table of the root's children per budget (N, W, Q, UCT, prior,
+// minimax value), then the tree after the last budget to `tree_depth`.
+void print_children_figure(cli::Output& out, const ChildrenFigure& figure, int tree_depth);
 
 // ---------------------------------------------------------------------------------------------
 // How often independent searches pick a minimax-optimal move, against the budget

@@ -1,0 +1,2 @@
+set(EXERCISE_LIBS rl::planning)
+set(EXERCISE_LESSON lesson_mcts)
