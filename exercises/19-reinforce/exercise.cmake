@@ -1,0 +1,1 @@
+set(EXERCISE_LIBS rl::deep)
