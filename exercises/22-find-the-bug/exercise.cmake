@@ -1,0 +1,3 @@
+set(EXERCISE_KIND bug)
+set(EXERCISE_LIBS rl::tabular)
+set(EXERCISE_LESSON lesson_control)
