@@ -429,6 +429,50 @@ rl::text::Series from_episode_2(const std::string& name, const std::vector<doubl
   return line;
 }
 
+}  // namespace
+
+// Figure 8.2: the curves from episode 2 on as a chart, and a table of a few episodes.
+void rl::lessons::print_steps_chart(rl::cli::Output& out, const std::vector<DynaStepsCurve>& curves,
+                                    int episodes, int runs) {
+  std::vector<rl::text::Series> series;
+  for (const rl::lessons::DynaStepsCurve& c : curves) {
+    series.push_back(
+        from_episode_2(fmt::format("{} planning steps", c.planning_steps), c.mean_steps));
+  }
+  if (episodes >= 2) {
+    out.chart(series, {.title = fmt::format("Steps per episode (episodes 2-{}, mean of {} runs)",
+                                            episodes, runs),
+                       .x_label = "episode",
+                       .y_label = "steps per episode",
+                       .height = 14});
+  }
+
+  rl::text::Table table;
+  table.title = "Mean steps per episode (Figure 8.2)";
+  table.row_label_header = "episode";
+  for (const rl::lessons::DynaStepsCurve& c : curves) {
+    table.columns.push_back(fmt::format("n = {}", c.planning_steps));
+  }
+  table.default_precision = 1;
+  auto add_row = [&](int episode) {
+    std::vector<rl::text::Cell> row;
+    for (const rl::lessons::DynaStepsCurve& c : curves) {
+      row.emplace_back(c.mean_steps[static_cast<std::size_t>(episode - 1)]);
+    }
+    table.add_row(std::to_string(episode), std::move(row));
+  };
+  for (const int e : {1, 2, 3, 4, 5, 10, 20, 30, 40, 50, 100, 200, 500, 1000}) {
+    if (e > episodes) break;
+    add_row(e);
+  }
+  if (episodes > 50 && episodes != 100 && episodes != 200 && episodes != 500 && episodes != 1000) {
+    add_row(episodes);
+  }
+  out.table(table);
+}
+
+namespace {
+
 void print_steps_per_episode(rl::cli::Output& out, const Problem& p, const Settings& s,
                              double alpha) {
   const std::vector<int> ns = figure_8_2_planning(s);
@@ -464,42 +508,9 @@ void print_steps_per_episode(rl::cli::Output& out, const Problem& p, const Setti
                                              .max_steps = p.max_steps,
                                              .seed = out.seed(),
                                              .threads = s.threads});
-  std::vector<rl::text::Series> series;
+  rl::lessons::print_steps_chart(out, curves, s.episodes, s.runs);
   int truncated = 0;
-  for (const rl::lessons::DynaStepsCurve& c : curves) {
-    series.push_back(
-        from_episode_2(fmt::format("{} planning steps", c.planning_steps), c.mean_steps));
-    truncated += c.truncated;
-  }
-  if (s.episodes >= 2) {
-    out.chart(series, {.title = fmt::format("Steps per episode (episodes 2-{}, mean of {} runs)",
-                                            s.episodes, s.runs),
-                       .x_label = "episode",
-                       .y_label = "steps per episode",
-                       .height = 14});
-  }
-
-  rl::text::Table table;
-  table.title = "Mean steps per episode (Figure 8.2)";
-  table.row_label_header = "episode";
-  for (const int n : ns) table.columns.push_back(fmt::format("n = {}", n));
-  table.default_precision = 1;
-  auto add_row = [&](int episode) {
-    std::vector<rl::text::Cell> row;
-    for (const rl::lessons::DynaStepsCurve& c : curves) {
-      row.emplace_back(c.mean_steps[static_cast<std::size_t>(episode - 1)]);
-    }
-    table.add_row(std::to_string(episode), std::move(row));
-  };
-  for (const int e : {1, 2, 3, 4, 5, 10, 20, 30, 40, 50, 100, 200, 500, 1000}) {
-    if (e > s.episodes) break;
-    add_row(e);
-  }
-  if (s.episodes > 50 && s.episodes != 100 && s.episodes != 200 && s.episodes != 500 &&
-      s.episodes != 1000) {
-    add_row(s.episodes);
-  }
-  out.table(table);
+  for (const rl::lessons::DynaStepsCurve& c : curves) truncated += c.truncated;
   if (truncated > 0) {
     out.line(fmt::format("  {} episodes were cut at the {}-step limit.", truncated, p.max_steps));
   }

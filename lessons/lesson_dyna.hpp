@@ -17,6 +17,10 @@
 #include "tabular/episode_loop.hpp"
 #include "tabular/td_common.hpp"
 
+namespace rl::cli {
+class Output;
+}
+
 namespace rl::lessons {
 
 // ---------------------------------------------------------------------------------------------
@@ -43,6 +47,10 @@ struct DynaStepsCurve {
 // Dyna-Q (§8.2, Q_0 = 0, ties at random) on `maze`, one curve per n, in the order given.
 std::vector<DynaStepsCurve> dyna_steps_figure(const mdp::FiniteMdp& maze,
                                               const DynaStepsSettings& settings);
+// Prints them as lesson-dyna does: a chart of the steps per episode from episode 2 on, then a
+// table of a few episodes (`episodes` and `runs`: the settings they were computed with).
+void print_steps_chart(cli::Output& out, const std::vector<DynaStepsCurve>& curves, int episodes,
+                       int runs);
 
 // ---------------------------------------------------------------------------------------------
 // S&B Figure 8.3: the greedy policies of a non-planning and a planning agent, one run each
