@@ -117,12 +117,73 @@ std::vector<Trajectory> random_trajectories(const mdp::FiniteMdp& mdp, double ga
   return all;
 }
 
+namespace {
+
+// The map of a grid MDP: labels (S, G, A, A', ...), walls and terminals, no values.
+std::string layout(const mdp::FiniteMdp& mdp, const rl::text::Style& style) {
+  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  const std::vector<std::uint16_t> no_arrows(static_cast<std::size_t>(shape.rows * shape.cols), 0);
+  return rl::text::render_policy_grid(shape, no_arrows, mdp.name(), style);
+}
+
+}  // namespace
+
+void print_layouts(cli::Output& out, const std::vector<const mdp::FiniteMdp*>& mdps) {
+  out.heading("Grid problems", "Every catalogue MDP with a GridLayout can be drawn by any tool");
+  std::vector<std::string> blocks;
+  int width = 0;
+  for (const mdp::FiniteMdp* mdp : mdps) {
+    if (!mdp->grid()) continue;
+    std::string block = layout(*mdp, out.style());
+    const int block_width = rl::cli::block_width(block);
+    if (!blocks.empty() && width + 4 + block_width > 100) {
+      out.print(rl::text::side_by_side(blocks, 4));
+      out.line();
+      blocks.clear();
+      width = 0;
+    }
+    width += (blocks.empty() ? 0 : 4) + block_width;
+    blocks.push_back(std::move(block));
+  }
+  if (!blocks.empty()) out.print(rl::text::side_by_side(blocks, 4));
+  out.line();
+  out.line(
+      out.style().unicode
+          ? "  S start   G goal (terminal)   H hole (terminal)   C cliff   █ wall   ■ terminal"
+          : "  S start   G goal (terminal)   H hole (terminal)   C cliff   # wall   T terminal");
+}
+
+void print_transitions(cli::Output& out, const mdp::FiniteMdp& mdp, State s) {
+  const rl::lessons::TransitionTable t = rl::lessons::transition_table(mdp, s);
+  if (t.terminal) {
+    out.line(
+        fmt::format("  {} is terminal: it has no actions, and its value is 0.", mdp.state_name(s)));
+    return;
+  }
+  rl::text::Table table;
+  table.title =
+      fmt::format("p(s', r | s, a) of {}: state {} = {}", mdp.name(), s, mdp.state_name(s));
+  table.row_label_header = "action";
+  table.columns = {"p", "next s'", "r", "ends", "r(s,a)"};
+  table.precision = {4, 0, 3, 0, 3};
+  for (const rl::lessons::TransitionRow& row : t.rows) {
+    table.add_row(
+        row.first ? mdp.action_name(row.action) : "",
+        {row.prob, mdp.state_name(row.next), row.reward, std::string(row.terminal ? "yes" : ""),
+         row.first ? rl::text::Cell{row.expected_reward} : rl::text::Cell{}});
+  }
+  out.table(table);
+}
+
 }  // namespace rl::lessons
 
 namespace {
 
 using rl::Action;
 using rl::State;
+using rl::lessons::layout;
+using rl::lessons::print_layouts;
+using rl::lessons::print_transitions;
 using rl::mdp::FiniteMdp;
 
 struct Settings {
@@ -162,38 +223,6 @@ void print_catalogue(rl::cli::Output& out, const std::vector<rl::lessons::Catalo
   if (out.quick()) out.line("  - : large models are not built with --quick");
 }
 
-// The map of a grid MDP: labels (S, G, A, A', ...), walls and terminals, no values.
-std::string layout(const FiniteMdp& mdp, const rl::text::Style& style) {
-  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
-  const std::vector<std::uint16_t> no_arrows(static_cast<std::size_t>(shape.rows * shape.cols), 0);
-  return rl::text::render_policy_grid(shape, no_arrows, mdp.name(), style);
-}
-
-void print_layouts(rl::cli::Output& out, const std::vector<const FiniteMdp*>& mdps) {
-  out.heading("Grid problems", "Every catalogue MDP with a GridLayout can be drawn by any tool");
-  std::vector<std::string> blocks;
-  int width = 0;
-  for (const FiniteMdp* mdp : mdps) {
-    if (!mdp->grid()) continue;
-    std::string block = layout(*mdp, out.style());
-    const int block_width = rl::cli::block_width(block);
-    if (!blocks.empty() && width + 4 + block_width > 100) {
-      out.print(rl::text::side_by_side(blocks, 4));
-      out.line();
-      blocks.clear();
-      width = 0;
-    }
-    width += (blocks.empty() ? 0 : 4) + block_width;
-    blocks.push_back(std::move(block));
-  }
-  if (!blocks.empty()) out.print(rl::text::side_by_side(blocks, 4));
-  out.line();
-  out.line(
-      out.style().unicode
-          ? "  S start   G goal (terminal)   H hole (terminal)   C cliff   █ wall   ■ terminal"
-          : "  S start   G goal (terminal)   H hole (terminal)   C cliff   # wall   T terminal");
-}
-
 // A state given as an index ("12") or a name ("(0,1)", "A").
 State parse_state(const FiniteMdp& mdp, const std::string& text) {
   for (State s = 0; s < mdp.num_states(); ++s) {
@@ -207,28 +236,6 @@ State parse_state(const FiniteMdp& mdp, const std::string& text) {
   throw rl::InvalidOption(fmt::format(
       "--state: '{}' is not a state of {}; allowed: an index in [0, {}) or a name such as '{}'",
       text, mdp.name(), mdp.num_states(), mdp.state_name(0)));
-}
-
-void print_transitions(rl::cli::Output& out, const FiniteMdp& mdp, State s) {
-  const rl::lessons::TransitionTable t = rl::lessons::transition_table(mdp, s);
-  if (t.terminal) {
-    out.line(
-        fmt::format("  {} is terminal: it has no actions, and its value is 0.", mdp.state_name(s)));
-    return;
-  }
-  rl::text::Table table;
-  table.title =
-      fmt::format("p(s', r | s, a) of {}: state {} = {}", mdp.name(), s, mdp.state_name(s));
-  table.row_label_header = "action";
-  table.columns = {"p", "next s'", "r", "ends", "r(s,a)"};
-  table.precision = {4, 0, 3, 0, 3};
-  for (const rl::lessons::TransitionRow& row : t.rows) {
-    table.add_row(
-        row.first ? mdp.action_name(row.action) : "",
-        {row.prob, mdp.state_name(row.next), row.reward, std::string(row.terminal ? "yes" : ""),
-         row.first ? rl::text::Cell{row.expected_reward} : rl::text::Cell{}});
-  }
-  out.table(table);
 }
 
 void print_trajectories(rl::cli::Output& out, const FiniteMdp& mdp, const Settings& settings) {

@@ -8,6 +8,10 @@
 #include "mdp/finite_mdp.hpp"
 #include "mdp/trajectory.hpp"
 
+namespace rl::cli {
+class Output;
+}
+
 namespace rl::lessons {
 
 // The states reachable from the start distribution: breadth first from every state with start
@@ -58,5 +62,11 @@ struct Trajectory {
 };
 std::vector<Trajectory> random_trajectories(const mdp::FiniteMdp& mdp, double gamma, int episodes,
                                             int max_steps, std::uint64_t seed);
+
+// What lesson-mdp prints of one problem: the layouts of grid MDPs side by side (labels, walls,
+// terminals, no values; under the heading "Grid problems"), and the transition table
+// p(s', r | s, a) of state s.
+void print_layouts(cli::Output& out, const std::vector<const mdp::FiniteMdp*>& mdps);
+void print_transitions(cli::Output& out, const mdp::FiniteMdp& mdp, State s);
 
 }  // namespace rl::lessons
