@@ -79,7 +79,10 @@ std::string wrap_words(const std::string& text, const std::string& lead) {
 
 }  // namespace
 
-void Output::heading(const std::string& title, const std::string& subtitle) {
+void Output::heading(const std::string& raw_title, const std::string& raw_subtitle) {
+  // With --ascii every byte printed is ASCII, whatever the lesson wrote (ε -> eps, − -> -).
+  const std::string title = text::styled_text(raw_title, style_);
+  const std::string subtitle = text::styled_text(raw_subtitle, style_);
   out_ << '\n';
   if (style_.color) {
     out_ << "\x1b[1m" << title << "\x1b[0m\n";
@@ -100,12 +103,12 @@ void Output::heading(const std::string& title, const std::string& subtitle) {
   out_ << '\n';
 }
 
-void Output::formula(const std::string& text) {
-  out_ << "    " << text << "\n\n";
+void Output::formula(const std::string& formula_text) {
+  out_ << "    " << text::styled_text(formula_text, style_) << "\n\n";
 }
 
-void Output::notice(const std::string& text) {
-  out_ << wrap_words(text, "What to notice: ");
+void Output::notice(const std::string& notice_text) {
+  out_ << wrap_words(text::styled_text(notice_text, style_), "What to notice: ");
 }
 
 void Output::table(const text::Table& table) {

@@ -69,6 +69,7 @@ class Output {
   void print(const std::string& text);      // as is
   void line(const std::string& text = "");  // text and a newline
   // A section title (bold with colour, underlined with ─ / -), then an optional subtitle line.
+  // Heading, formula and notice print plain ASCII with --ascii (text::styled_text).
   void heading(const std::string& title, const std::string& subtitle = "");
   // An indented formula line, e.g. "Q(s,a) ← Q(s,a) + α [ r + γ max Q(s',·) − Q(s,a) ]  (6.8)".
   void formula(const std::string& text);
