@@ -1,0 +1,2 @@
+set(EXERCISE_LIBS rl::tabular)
+set(EXERCISE_LESSON lesson_dp)
