@@ -96,6 +96,14 @@ std::vector<std::string> wrap(const std::string& text, int width) {
   return lines;
 }
 
+bool log_mentions(const fs::path& log, const std::string& what) {
+  std::ifstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find(what) != std::string::npos) return true;
+  }
+  return false;
+}
+
 class Runner {
  public:
   explicit Runner(rl::cli::Output& out) : out_(out) {}
@@ -112,6 +120,15 @@ class Runner {
     command += " > " + quoted(log.string()) + " 2>&1";
     std::cout.flush();
     if (exit_status(std::system(command.c_str())) == 0) return true;
+    if (log_mentions(log, "unknown target")) {
+      // A folder added since the build was configured: configure again, then build.
+      const std::string configure = fmt::format("{} {} > {} 2>&1", quoted(RL_CMAKE_COMMAND),
+                                                quoted(kBinary), quoted(log.string()));
+      if (exit_status(std::system(configure.c_str())) == 0 &&
+          exit_status(std::system(command.c_str())) == 0) {
+        return true;
+      }
+    }
     if (!quiet) {
       out_.line(paint(fmt::format("{} does not compile:", e.id), "31;1", style()));
       out_.print(compiler_messages(log));
