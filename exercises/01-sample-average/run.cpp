@@ -20,25 +20,24 @@ int main(int argc, char** argv) {
   rl::cli::Output& out = app.out();
   if (out.quick() && runs == 2000) runs = 200;
   return rl::exercises::run_section([&] {
+    const int k = 10;
+    std::vector<rl::bandits::Agent> agents = {rl::exercises::StudentEpsilonGreedy(k, 0.0),
+                                              rl::exercises::StudentEpsilonGreedy(k, 0.01),
+                                              rl::exercises::StudentEpsilonGreedy(k, 0.1),
+                                              rl::bandits::EpsilonGreedy(k, {.epsilon = 0.1})};
+    rl::lessons::BanditFigure figure =
+        rl::lessons::agents_figure({.runs = runs, .steps = 1000, .seed = out.seed()}, agents);
+    figure.labels.back() = "toolkit, eps = 0.1";
 
-  const int k = 10;
-  std::vector<rl::bandits::Agent> agents = {
-      rl::exercises::StudentEpsilonGreedy(k, 0.0), rl::exercises::StudentEpsilonGreedy(k, 0.01),
-      rl::exercises::StudentEpsilonGreedy(k, 0.1),
-      rl::bandits::EpsilonGreedy(k, {.epsilon = 0.1})};
-  rl::lessons::BanditFigure figure = rl::lessons::agents_figure(
-      {.runs = runs, .steps = 1000, .seed = out.seed()}, agents);
-  figure.labels.back() = "toolkit, eps = 0.1";
-
-  out.heading("Figure 2.2 with your agent",
-              fmt::format("10-armed testbed, {} runs of 1000 steps", runs));
-  out.formula("Q(A) ← Q(A) + (1/N(A)) [R − Q(A)]   (2.3)");
-  rl::lessons::print_reward_chart(out, figure, "Your agents: average reward");
-  rl::lessons::print_optimal_chart(out, figure, "Your agents: % optimal action");
-  out.notice(
-      "your ε = 0.1 curve should follow the toolkit's: the same algorithm on the same testbeds, "
-      "with random numbers of its own (over --quick's 200 runs the two differ by a few %). "
-      "Greedy levels off near 1; ε = 0.01 keeps climbing past step 1000.");
+    out.heading("Figure 2.2 with your agent",
+                fmt::format("10-armed testbed, {} runs of 1000 steps", runs));
+    out.formula("Q(A) ← Q(A) + (1/N(A)) [R − Q(A)]   (2.3)");
+    rl::lessons::print_reward_chart(out, figure, "Your agents: average reward");
+    rl::lessons::print_optimal_chart(out, figure, "Your agents: % optimal action");
+    out.notice(
+        "your ε = 0.1 curve should follow the toolkit's: the same algorithm on the same testbeds, "
+        "with random numbers of its own (over --quick's 200 runs the two differ by a few %). "
+        "Greedy levels off near 1; ε = 0.01 keeps climbing past step 1000.");
     return 0;
   });
 }

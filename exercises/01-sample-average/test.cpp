@@ -89,9 +89,9 @@ TEST(Figure2_2, TheAgentLearnsLikeTheBook) {
   // 1.4 and picks the optimal arm in about 80% of the runs by the end; greedy levels off near 1
   // (about a third optimal). The means over the last 100 steps have standard errors below 0.01,
   // so bands of ±0.08 are the book's reading, not the noise.
-  const bandits::ExperimentResult r = bandits::run_experiment(
-      {}, {StudentEpsilonGreedy(10, 0.1), StudentEpsilonGreedy(10, 0.0)},
-      {.runs = 2000, .steps = 1000, .seed = 1});
+  const bandits::ExperimentResult r =
+      bandits::run_experiment({}, {StudentEpsilonGreedy(10, 0.1), StudentEpsilonGreedy(10, 0.0)},
+                              {.runs = 2000, .steps = 1000, .seed = 1});
   auto last100 = [](const std::vector<double>& v) {
     return std::accumulate(v.end() - 100, v.end(), 0.0) / 100.0;
   };

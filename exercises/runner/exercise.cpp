@@ -166,8 +166,7 @@ class Runner {
         wrap(rl::text::styled_text(e.hints[static_cast<std::size_t>(k - 1)], style()),
              100 - static_cast<int>(lead.size()));
     for (std::size_t i = 0; i < lines.size(); ++i) {
-      out_.line((i == 0 ? paint(lead, "33;1", style()) : std::string(lead.size(), ' ')) +
-                lines[i]);
+      out_.line((i == 0 ? paint(lead, "33;1", style()) : std::string(lead.size(), ' ')) + lines[i]);
     }
     if (k > hints_shown(e)) {
       fs::create_directories(state_dir(e));
@@ -206,12 +205,13 @@ class Runner {
       if (!build(e, {"exercise-" + e.id + "-tests"}, false)) return 1;
       const std::optional<CheckStatus> s = run_checks(e, true);
       if (!s || !s->passed()) {
-        out_.line(fmt::format("{} does not pass yet ({}): exercise check {}   "
-                              "(or exercise run {} --anyway)",
-                              e.id,
-                              s ? fmt::format("{} of {} checks fail", s->failed, s->tests)
-                                : std::string("its checks stopped early"),
-                              e.id, e.id));
+        out_.line(
+            fmt::format("{} does not pass yet ({}): exercise check {}   "
+                        "(or exercise run {} --anyway)",
+                        e.id,
+                        s ? fmt::format("{} of {} checks fail", s->failed, s->tests)
+                          : std::string("its checks stopped early"),
+                        e.id, e.id));
         return 1;
       }
     }
@@ -236,9 +236,10 @@ class Runner {
     const fs::path stub = state_dir(e) / "stub.cpp";
     const fs::path student = e.dir / "student.cpp";
     if (!fs::exists(stub)) {
-      out_.line(fmt::format("no copy of the stub of {} in {} (it is taken when CMake first "
-                            "configures the build)",
-                            e.id, stub.string()));
+      out_.line(
+          fmt::format("no copy of the stub of {} in {} (it is taken when CMake first "
+                      "configures the build)",
+                      e.id, stub.string()));
       return 1;
     }
     if (!yes) {
@@ -262,9 +263,9 @@ class Runner {
     // One build of everything (keeping going past an exercise that does not compile), then
     // each exercise's checks, quietly.
     const std::string generator = RL_CMAKE_GENERATOR;
-    const std::string keep_going = generator == "Ninja"                   ? " -- -k 0"
+    const std::string keep_going = generator == "Ninja"                               ? " -- -k 0"
                                    : generator.find("Makefiles") != std::string::npos ? " -- -k"
-                                                                                       : "";
+                                                                                      : "";
     std::string command = fmt::format("{} --build {} --target exercises{} > {} 2>&1",
                                       quoted(RL_CMAKE_COMMAND), quoted(kBinary), keep_going,
                                       quoted((kBinary / "exercises" / "build.log").string()));
@@ -373,8 +374,8 @@ int main(int argc, char** argv) {
   if (check->parsed()) return runner.check(*e);
   if (hint->parsed()) return runner.hint(*e, k);
   if (reset->parsed()) return runner.reset(*e, yes);
-  std::string forwarded = fmt::format(" --seed {} --color {}", o.seed,
-                                      app.out().style().color ? "always" : "never");
+  std::string forwarded =
+      fmt::format(" --seed {} --color {}", o.seed, app.out().style().color ? "always" : "never");
   if (o.ascii) forwarded += " --ascii";
   if (o.quick) forwarded += " --quick";
   return runner.run(*e, anyway, forwarded);

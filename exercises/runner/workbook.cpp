@@ -47,7 +47,8 @@ std::string readme_title(const std::string& readme) {
     }
     if (digits > 0) {
       for (const std::string sep : {" · ", " - ", ". ", " "}) {
-        if (title.compare(digits, sep.size(), sep) == 0) return trim(title.substr(digits + sep.size()));
+        if (title.compare(digits, sep.size(), sep) == 0)
+          return trim(title.substr(digits + sep.size()));
       }
     }
     return title;
@@ -100,10 +101,10 @@ std::vector<ExerciseInfo> discover(const fs::path& exercises_dir) {
 
 std::optional<ExerciseInfo> find_exercise(const std::vector<ExerciseInfo>& exercises,
                                           const std::string& name) {
-  const bool is_number = !name.empty() && name.size() <= 3 &&
-                         std::all_of(name.begin(), name.end(), [](char c) {
-                           return std::isdigit(static_cast<unsigned char>(c));
-                         });
+  const bool is_number =
+      !name.empty() && name.size() <= 3 && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      });
   for (const ExerciseInfo& e : exercises) {
     if (e.id == name || e.id.substr(3) == name || (is_number && e.number == std::stoi(name))) {
       return e;

@@ -59,7 +59,8 @@ TEST(Workbook, AnExerciseIsFoundByFolderNumberOrName) {
 }
 
 TEST(Workbook, EveryExerciseOnDiskHasATitleAndTwoOrThreeHints) {
-  const std::vector<ExerciseInfo> all = discover(std::filesystem::path(RL_SOURCE_DIR) / "exercises");
+  const std::vector<ExerciseInfo> all =
+      discover(std::filesystem::path(RL_SOURCE_DIR) / "exercises");
   ASSERT_GE(all.size(), 1u);
   for (std::size_t i = 0; i < all.size(); ++i) {
     const ExerciseInfo& e = all[i];

@@ -8,8 +8,8 @@
 namespace rl::exercises {
 
 NotImplemented::NotImplemented(const std::string& exercise, const std::string& function)
-    : std::logic_error(fmt::format("{} is {} (exercises/{}/student.cpp)", function,
-                                   kNotImplemented, exercise)),
+    : std::logic_error(
+          fmt::format("{} is {} (exercises/{}/student.cpp)", function, kNotImplemented, exercise)),
       exercise_(exercise),
       function_(function) {}
 

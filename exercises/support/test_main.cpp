@@ -134,7 +134,8 @@ class StudentPrinter : public testing::EmptyTestEventListener {
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
-  std::cerr << what << "\nflags: --color auto|always|never, --ascii, --status FILE, --verify stub|bug "
+  std::cerr << what
+            << "\nflags: --color auto|always|never, --ascii, --status FILE, --verify stub|bug "
             << "(and GoogleTest's --gtest_*)\n";
   std::exit(2);
 }
@@ -173,9 +174,9 @@ int main(int argc, char** argv) {
   }
   Style style;
   style.unicode = !ascii;
-  style.color = color == "always" ||
-                (color == "auto" && rl::cli::auto_color(isatty(STDOUT_FILENO) == 1,
-                                                        std::getenv("NO_COLOR")));
+  style.color =
+      color == "always" ||
+      (color == "auto" && rl::cli::auto_color(isatty(STDOUT_FILENO) == 1, std::getenv("NO_COLOR")));
 
   Counts counts;
   testing::TestEventListeners& listeners = testing::UnitTest::GetInstance()->listeners();

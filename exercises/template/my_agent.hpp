@@ -22,9 +22,7 @@ class DecayingEpsilonGreedy {
   DecayingEpsilonGreedy(int arms, double c, double d) : c_(c), d_(d), q_(arms, 0.0), n_(arms, 0) {}
 
   // ε_t for the step about to be taken, t = steps() + 1.
-  double epsilon() const {
-    return std::min(1.0, c_ * arms() / (d_ * d_ * (t_ + 1)));
-  }
+  double epsilon() const { return std::min(1.0, c_ * arms() / (d_ * d_ * (t_ + 1))); }
   int select(rl::Rng& rng) const {
     if (rl::uniform01(rng) < epsilon()) return rl::uniform_int(rng, arms());
     return rl::bandits::argmax_random_tie(q_, rng);

@@ -19,9 +19,9 @@ TEST(DecayingEpsilonGreedy, HasLessRegretThanConstantEpsilonOnALongRun) {
   // ever; with ε_t = 20/t the exploration stops costing. On seed 1 the regrets are about 83
   // against 239 (UCB1: 279), a gap far wider than the runs' noise.
   using namespace rl::bandits;
-  const ExperimentResult r = run_experiment(
-      {.arms = 10, .kind = ArmKind::Bernoulli},
-      {DecayingEpsilonGreedy(10, 0.5, 0.5), EpsilonGreedy(10, {.epsilon = 0.1})},
-      {.runs = 200, .steps = 5000, .seed = 1, .record_steps = {5000}});
+  const ExperimentResult r =
+      run_experiment({.arms = 10, .kind = ArmKind::Bernoulli},
+                     {DecayingEpsilonGreedy(10, 0.5, 0.5), EpsilonGreedy(10, {.epsilon = 0.1})},
+                     {.runs = 200, .steps = 5000, .seed = 1, .record_steps = {5000}});
   EXPECT_LT(r.agents[0].regret.mean.back(), r.agents[1].regret.mean.back());
 }
