@@ -129,8 +129,9 @@ int main(int argc, char** argv) {
     out.notice(
         "after the first episode your TD(0) should have changed one value only, the state next "
         "to the exit (by alpha times 0.5); after 100 episodes it is close to 1/6 ... 5/6. On the "
-        "right, each of your TD curves lies below every MC curve by episode 100, and the larger "
-        "alpha learns faster at first and then levels off higher.");
+        "right, averaged over the full 100 runs, each of your TD curves lies below every MC curve "
+        "by episode 100 (over --quick's 10 runs the curves are noisier), and the larger alpha "
+        "learns faster at first and then levels off higher.");
     return 0;
   });
 }
