@@ -15,6 +15,18 @@ option(RL_BUILD_LESSONS "Build the lesson binaries" ON)
 option(RL_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(RL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI presets)" OFF)
 option(RL_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# Linking with lld where the compiler can (scripts/install-deps.sh installs it): GNU ld takes
+# about 4 s for each of the larger test and lesson binaries, most of it in their debug
+# information, lld about 1.4 s. Only this build's own targets: the installed package does not
+# pass it on.
+option(RL_USE_LLD "Link with lld when it is available" ON)
+if(RL_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" RL_HAVE_LLD)
+  if(RL_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
 # The workbook (exercises/): "stubs" builds each exercise on the student's file, "solutions" on
 # the reference solution instead, "OFF" leaves the workbook out.
 set(RL_EXERCISES stubs CACHE STRING "The workbook: stubs, solutions or OFF")

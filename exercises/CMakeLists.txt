@@ -124,7 +124,9 @@ foreach(dir ${exercise_dirs})
       target_link_libraries(${exe} PRIVATE ${lib})
       set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${out})
     endforeach()
-    list(APPEND student_targets exercise-${id}-run)
+    # The student's run is built when `exercise run` asks for it (on a stub it could only say
+    # "not implemented yet").
+    set_target_properties(exercise-${id}-run PROPERTIES EXCLUDE_FROM_ALL TRUE)
     add_test(NAME exercise.${id}.reference_run
       COMMAND exercise-${id}-reference-run --quick --color never --ascii)
     set_tests_properties(exercise.${id}.reference_run PROPERTIES LABELS exercise-reference
@@ -143,7 +145,8 @@ target_compile_definitions(exercise PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}
   RL_CMAKE_GENERATOR="${CMAKE_GENERATOR}")
 set_target_properties(exercise PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 rl_target_warnings(exercise)
-# Every student binary, for `exercise list` (which builds them all before it runs them).
+# Every exercise's checks on the student's code, for `exercise list` (which builds them all
+# before it runs them).
 add_custom_target(exercises DEPENDS ${student_targets})
 
 # The workbook's README parsing, in the suite; the runner itself on the stubs, by .ci/run.

@@ -8,6 +8,7 @@ packages=(
   g++               # the compiler (C++20)
   cmake             # build system (presets need >= 3.21)
   ninja-build       # the generator the presets use
+  lld               # a faster linker (used when present: RL_USE_LLD)
   pkg-config
   libeigen3-dev     # vectors, matrices, sparse LU
   libfmt-dev        # formatting
