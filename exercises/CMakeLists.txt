@@ -67,15 +67,18 @@ foreach(dir ${exercise_dirs})
     set(lib exercise_${id}_${part})
     add_library(${lib} OBJECT ${src})
     target_link_libraries(${lib} PUBLIC rl_exercise_support ${EXERCISE_LIBS})
-    target_compile_definitions(${lib} PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rl_target_warnings(${lib})
   endforeach()
   target_link_libraries(exercise_${id}_checks PUBLIC GTest::gtest)
-  # The checks compile with the test suite's flags, so its precompiled GoogleTest, Eigen and fmt
-  # serve them too.
+  target_compile_definitions(exercise_${id}_checks PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The checks compile with the test suite's flags and the functions with the lessons', so their
+  # precompiled standard library, Eigen, fmt (and GoogleTest) serve the workbook too.
   get_property(test_pch GLOBAL PROPERTY RL_TEST_PCH_OWNER)
-  if(RL_PCH AND test_pch)
+  get_property(lesson_pch GLOBAL PROPERTY RL_LESSON_PCH_OWNER)
+  if(RL_PCH AND test_pch AND lesson_pch)
     target_precompile_headers(exercise_${id}_checks REUSE_FROM ${test_pch})
+    target_precompile_headers(exercise_${id}_student REUSE_FROM ${lesson_pch})
+    target_precompile_headers(exercise_${id}_solution REUSE_FROM ${lesson_pch})
   endif()
 
   foreach(variant tests reference-tests)
@@ -105,7 +108,6 @@ foreach(dir ${exercise_dirs})
     if(EXERCISE_LESSON)
       target_link_libraries(${lib} PUBLIC rl_lesson_body_${EXERCISE_LESSON})
     endif()
-    target_compile_definitions(${lib} PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set(lesson_objects "")
     if(EXERCISE_LESSON)  # an object library's objects reach only the targets that link it directly
       set(lesson_objects $<TARGET_OBJECTS:rl_lesson_body_${EXERCISE_LESSON}>)

@@ -30,6 +30,7 @@ foreach(src ${lesson_sources})
     else()
       rl_target_pch(${body} HEADERS <Eigen/Core>)
       set(pch_owner ${body})
+      set_property(GLOBAL PROPERTY RL_LESSON_PCH_OWNER ${body})  # the workbook reuses it too
     endif()
   endif()
   list(APPEND RL_LESSON_BODIES ${body})
