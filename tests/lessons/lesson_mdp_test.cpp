@@ -14,8 +14,8 @@
 
 namespace {
 
-using rl::lessons::count_reachable_states;
 using rl::State;
+using rl::lessons::count_reachable_states;
 using rl::mdp::FiniteMdp;
 
 TEST(ReachableStates, FollowsOnlyPositiveProbabilitiesFromTheStartSupport) {
