@@ -325,14 +325,6 @@ std::string with_commas(long long n) {
   return out;
 }
 
-void reward_chart(const Context& c, const BanditFigure& f, const std::string& title) {
-  rl::lessons::print_reward_chart(c.out, f, title);
-}
-
-void optimal_chart(const Context& c, const BanditFigure& f, const std::string& title) {
-  rl::lessons::print_optimal_chart(c.out, f, title);
-}
-
 void summary_table(const Context& c, const BanditFigure& f, const std::string& title,
                    const std::string& label_header) {
   rl::lessons::print_summary_table(c.out, f, title, label_header);
@@ -406,8 +398,8 @@ void print_figure_2_2(const Context& c, const BanditFigure& f, double elapsed) {
   if (c.out.trace())
     print_trace(c, rl::lessons::epsilon_greedy_trace(f.testbed, 0.1, c.out.seed()));
 
-  reward_chart(c, f, "Figure 2.2: average reward");
-  optimal_chart(c, f, "Figure 2.2: % optimal action");
+  rl::lessons::print_reward_chart(c.out, f, "Figure 2.2: average reward");
+  rl::lessons::print_optimal_chart(c.out, f, "Figure 2.2: % optimal action");
   summary_table(c, f, "Figure 2.2", "ε");
   const ExperimentResult& r = f.result;
   const int steps = r.steps.back();
@@ -434,7 +426,7 @@ void print_figure_2_3(const Context& c, const rl::lessons::OptimisticFigure& f) 
   c.heading("Optimistic initial values — Sutton & Barto, Figure 2.3",
             setup_line(c, f.figure.testbed, "constant step size α = 0.1"));
   c.formula("Q_1(a) = 5 for every arm;   Q_{n+1} = Q_n + α (R_n − Q_n)               (eq. 2.5)");
-  optimal_chart(c, f.figure, "Figure 2.3: % optimal action");
+  rl::lessons::print_optimal_chart(c.out, f.figure, "Figure 2.3: % optimal action");
   summary_table(c, f.figure, "Figure 2.3", "agent");
   c.notice(fmt::format(
       "optimism makes even a greedy agent explore. Every reward disappoints an estimate of 5, so "
@@ -452,7 +444,7 @@ void print_figure_2_4(const Context& c, const BanditFigure& f) {
   c.heading("Upper-confidence-bound action selection — Sutton & Barto, Figure 2.4",
             setup_line(c, f.testbed, "sample averages"));
   c.formula("A_t = argmax_a [ Q_t(a) + c √( ln t / N_t(a) ) ]                       (eq. 2.10)");
-  reward_chart(c, f, "Figure 2.4: average reward");
+  rl::lessons::print_reward_chart(c.out, f, "Figure 2.4: average reward");
   summary_table(c, f, "Figure 2.4", "agent");
   c.notice(
       "UCB explores where it is uncertain instead of at random: the bonus √(ln t / N) is large "
@@ -470,7 +462,7 @@ void print_figure_2_5(const Context& c, const BanditFigure& f) {
             setup_line(c, f.testbed, "soft-max of preferences H(a)"));
   c.formula("π_t(a) = e^{H_t(a)} / Σ_b e^{H_t(b)}                                   (eq. 2.11)");
   c.formula("H_{t+1}(a) = H_t(a) + α (R_t − R̄_t) (1[a = A_t] − π_t(a))            (eq. 2.12)");
-  optimal_chart(c, f, "Figure 2.5: % optimal action");
+  rl::lessons::print_optimal_chart(c.out, f, "Figure 2.5: % optimal action");
   summary_table(c, f, "Figure 2.5", "agent");
   c.notice(
       "with q*(a) near +4 every reward is positive. Without a baseline each reward pushes up the "
@@ -635,8 +627,8 @@ void print_regret(const Context& c, const rl::lessons::RegretFigure& f) {
 
 void print_agents(const Context& c, const BanditFigure& f, double elapsed) {
   c.heading("Your agents on the testbed", setup_line(c, f.testbed, ""));
-  reward_chart(c, f, "Your agents: average reward");
-  optimal_chart(c, f, "Your agents: % optimal action");
+  rl::lessons::print_reward_chart(c.out, f, "Your agents: average reward");
+  rl::lessons::print_optimal_chart(c.out, f, "Your agents: % optimal action");
   summary_table(c, f, "Your agents", "agent");
   c.line(fmt::format("  {} pulls in {:.2f} s ({} threads)", with_commas(f.result.pulls), elapsed,
                      c.experiment.threads));
