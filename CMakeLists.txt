@@ -48,8 +48,14 @@ endif()
 
 include(cmake/RLModule.cmake)
 
+# UBSan without its null and alignment checks: they instrument every reference binding and
+# member access, which makes each file compile about 1.5 times as long, while ASan itself reports
+# a null dereference, and an unaligned access is no error on x86-64. The checks that find bugs in
+# numerical code (signed overflow, shifts, bounds, float casts, enum and bool values, division by
+# zero, unreachable code, bad downcasts) stay on.
 if(RL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment
+    -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
