@@ -60,6 +60,7 @@ if(RL_SANITIZE)
 endif()
 
 # Modules. core is the base of all; mdp the base of the algorithms; planning stands alone;
+# pomdp builds on mdp, tabular and planning;
 # lessons use everything.
 add_subdirectory(core)
 add_subdirectory(mdp)
@@ -67,6 +68,7 @@ add_subdirectory(bandits)
 add_subdirectory(tabular)
 add_subdirectory(planning)
 add_subdirectory(deep)
+add_subdirectory(pomdp)
 add_subdirectory(lessons)
 if(RL_BUILD_TESTS)
   add_subdirectory(tests)

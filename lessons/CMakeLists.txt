@@ -21,7 +21,7 @@ foreach(src ${lesson_sources})
   # The body: an object library, so its Registrar is always linked in.
   set(body rl_lesson_body_${stem})
   add_library(${body} OBJECT ${src})
-  target_link_libraries(${body} PUBLIC rl::cli rl::text rl::mdp rl::bandits rl::tabular
+  target_link_libraries(${body} PUBLIC rl::cli rl::text rl::mdp rl::bandits rl::tabular rl::pomdp
     rl::planning rl::deep)
   rl_target_warnings(${body})
   if(RL_PCH)  # the bodies share their flags, so one PCH serves them all
