@@ -60,7 +60,9 @@ void validate_demonstrations(const FiniteMdp& mdp, std::span<const Demonstration
         throw InvalidModel(fmt::format("{}: demonstration {}, step {}: state {}: allowed: 0 to {}",
                                        where, i, t, s, mdp.num_states() - 1));
       }
-      if (t + 1 == length) break;
+    }
+    for (int t = 0; t + 1 < length; ++t) {
+      const State s = d.states[static_cast<std::size_t>(t)];
       if (mdp.is_terminal(s)) {
         throw InvalidModel(fmt::format(
             "{}: demonstration {}, step {}: state {} is terminal: allowed: a terminal state only "
