@@ -1,5 +1,6 @@
 #include "pomdp/pomdp_format.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,7 @@
 
 #include "core/errors.hpp"
 #include "pomdp/embedded_pomdps.hpp"
+#include "pomdp/heaven_hell.hpp"
 #include "pomdp/problems.hpp"
 
 namespace rl::pomdp {
@@ -132,6 +134,83 @@ TEST(PomdpFormatTiger, EmbeddedFilesAreTheFilesOnDisk) {
     EXPECT_THAT(e.what(), HasSubstr("pomdp file = tigre: allowed: "));
     EXPECT_THAT(e.what(), HasSubstr("tiger"));
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The other shipped files, against the numbers of their sources
+
+TEST(PomdpFormatShipped, CryingBabyHasTheNumbersOfTheBook) {
+  const FinitePomdp p = embedded_pomdp("crying_baby");
+  ASSERT_EQ(p.num_states(), 2);
+  const State sated = 0;
+  const State hungry = 1;
+  const Action feed = *p.find_action("feed");
+  const Action ignore = *p.find_action("ignore");
+  const Action sing = *p.find_action("sing");
+  const Observation crying = *p.find_observation("crying");
+  EXPECT_EQ(p.gamma(), 0.9);
+  EXPECT_EQ(p.transition(hungry, feed, sated), 1.0);
+  EXPECT_EQ(p.transition(sated, ignore, hungry), 0.1);
+  EXPECT_EQ(p.transition(sated, sing, hungry), 0.1);
+  EXPECT_EQ(p.transition(hungry, ignore, hungry), 1.0);
+  EXPECT_EQ(p.observation(ignore, hungry, crying), 0.8);
+  EXPECT_EQ(p.observation(feed, sated, crying), 0.1);
+  EXPECT_EQ(p.observation(sing, hungry, crying), 0.9);
+  EXPECT_EQ(p.observation(sing, sated, crying), 0.0);
+  EXPECT_EQ(p.reward(hungry, ignore), -10.0);
+  EXPECT_EQ(p.reward(hungry, feed), -15.0);
+  EXPECT_EQ(p.reward(sated, feed), -5.0);
+  EXPECT_EQ(p.reward(sated, sing), -0.5);
+  EXPECT_EQ(p.reward(hungry, sing), -10.5);
+  EXPECT_EQ(p.reward(sated, ignore), 0.0);
+}
+
+TEST(PomdpFormatShipped, Aima4x3HasTheBooksDynamicsSensorAndStart) {
+  const FinitePomdp p = embedded_pomdp("aima_4x3");
+  ASSERT_EQ(p.num_states(), 12);
+  ASSERT_EQ(p.num_actions(), 4);
+  ASSERT_EQ(p.num_observations(), 3);
+  const auto state = [&](const std::string& name) {
+    const auto& names = p.state_names();
+    return static_cast<State>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const Action up = *p.find_action("up");
+  const Action right = *p.find_action("right");
+  // AIMA §17.1: from (1,1), the plan [Up, Up, Right, Right, Right] reaches (4,3) with
+  // probability 0.8^5 + 0.1^4 · 0.8 = 0.32776.
+  Eigen::RowVectorXd d = Eigen::RowVectorXd::Zero(12);
+  d(state("x1y1")) = 1.0;
+  for (Action a : {up, up, right, right, right}) d = d * p.transition(a);
+  EXPECT_NEAR(d(state("x4y3")), 0.32776, 1e-12);
+  EXPECT_NEAR(p.transition(state("x1y1"), up, state("x1y2")), 0.8, 1e-15);
+  EXPECT_NEAR(p.transition(state("x1y1"), up, state("x2y1")), 0.1, 1e-15);
+  EXPECT_NEAR(p.transition(state("x3y2"), right, state("x4y2")), 0.8, 1e-15);
+  EXPECT_EQ(p.transition(state("x4y3"), up, state("end")), 1.0);
+  EXPECT_EQ(p.transition(state("end"), right, state("end")), 1.0);
+  // The wall sensor: 1 in the third column, 2 elsewhere, wrong with probability 0.1.
+  const Observation one = *p.find_observation("one-wall");
+  const Observation two = *p.find_observation("two-walls");
+  EXPECT_EQ(p.observation(up, state("x3y1"), one), 0.9);
+  EXPECT_EQ(p.observation(up, state("x1y2"), two), 0.9);
+  EXPECT_EQ(p.observation(up, state("x1y2"), one), 0.1);
+  EXPECT_EQ(p.observation(up, state("end"), *p.find_observation("end")), 1.0);
+  EXPECT_EQ(p.reward(state("x2y1"), up), -0.04);
+  EXPECT_EQ(p.reward(state("x4y3"), up), 1.0);
+  EXPECT_EQ(p.reward(state("x4y2"), right), -1.0);
+  EXPECT_EQ(p.reward(state("end"), right), 0.0);
+  for (State s = 0; s < 12; ++s) {
+    const bool nonterminal = s != state("x4y3") && s != state("x4y2") && s != state("end");
+    EXPECT_NEAR(p.initial_belief()(s), nonterminal ? 1.0 / 9.0 : 0.0, 1e-15) << s;
+  }
+}
+
+TEST(PomdpFormatShipped, HeavenHellFileEqualsTheCodeBuiltModel) {
+  const FinitePomdp code = heaven_hell().pomdp;
+  const FinitePomdp file = embedded_pomdp("heaven_hell");
+  EXPECT_EQ(file.action_names(), code.action_names());
+  EXPECT_EQ(file.observation_names(), code.observation_names());
+  expect_same_model(file, code, 1e-15);
+  EXPECT_EQ(file.state_name(4), "r2c2-L");  // the code's "(2,2) L", which the format cannot name
 }
 
 // ---------------------------------------------------------------------------------------------
