@@ -1,0 +1,139 @@
+// Planning in belief space with Monte Carlo tree search: POMCP in its simplest form (Silver &
+// Veness 2010, "Monte-Carlo Planning in Large POMDPs", §3), on the toolkit's Environment MCTS
+// (planning/environment_mcts.hpp).
+//
+// The tree is a tree of histories: a node is the action–observation history h = a₁o₁…a_d o_d
+// since the root, and the "state" the Environment MCTS sees at a node is the last observation
+// o_d (each action keeps the observations it led to as its children, so a child is h·a·o).
+// Each iteration simulates one world:
+//   root sampling   on the first step of the iteration, the hidden state s ~ b (the root's
+//                   belief), exact here, where POMCP keeps a particle filter;
+//   every step      r = R(s,a), s′ ~ T(·|s,a), o ~ Z(·|s′,a), and the simulator moves to s′;
+// and the Environment MCTS does the rest (UCT selection, one new node per iteration, a random
+// rollout to the depth limit, discounted backup). Root sampling is enough: the worlds that pass
+// through the node of history h have their hidden state distributed as the belief after h
+// (Silver & Veness's root-sampling lemma), so Q(h,a) estimates the value of a at that belief
+// without ever computing it.
+//
+// The controller acts in the real POMDP: at each step it plans from the current exact belief,
+// takes the most visited root action, and updates the belief with update_belief (pomdp/belief.hpp)
+// on the real observation. Everything is deterministic under the rng passed in.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "mdp/environment.hpp"
+#include "planning/environment_mcts.hpp"
+#include "pomdp/evaluation.hpp"
+#include "pomdp/finite_pomdp.hpp"
+
+namespace rl::pomdp {
+
+// The POMDP's T and Z as sparse cumulative rows, built once, shared by every simulator copy
+// (a copy is then three words: no allocation in the search's many copies and steps).
+class BeliefSimulatorModel {
+ public:
+  explicit BeliefSimulatorModel(const FinitePomdp& pomdp);  // copies what it needs
+
+  int num_states() const { return num_states_; }
+  int num_actions() const { return num_actions_; }
+  int num_observations() const { return num_observations_; }
+  double reward(State s, Action a) const {
+    return rewards_[static_cast<std::size_t>(s * num_actions_ + a)];
+  }
+  State sample_next_state(State s, Action a, Rng& rng) const;
+  Observation sample_observation(Action a, State next, Rng& rng) const;
+  // True when o is seen only in absorbing zero-reward states: the history ends there.
+  bool ends_history(Observation o) const { return ends_history_[static_cast<std::size_t>(o)]; }
+  std::span<const Action> actions() const { return actions_; }
+
+ private:
+  int num_states_;
+  int num_actions_;
+  int num_observations_;
+  std::vector<double> rewards_;  // s·A + a
+  // T: the row of (s, a) is [t_begin_[s·A + a], t_begin_[s·A + a + 1]) in t_next_ / t_cdf_.
+  std::vector<int> t_begin_;
+  std::vector<State> t_next_;
+  std::vector<double> t_cdf_;
+  // Z: the row of (a, s′) is [z_begin_[a·S + s′], …) in z_obs_ / z_cdf_.
+  std::vector<int> z_begin_;
+  std::vector<Observation> z_obs_;
+  std::vector<double> z_cdf_;
+  std::vector<bool> ends_history_;
+  std::vector<Action> actions_;  // 0, 1, …, A−1: every action is legal in a POMDP
+};
+
+// The states of a belief's support and their cumulative probabilities, for root sampling.
+struct BeliefSampler {
+  std::vector<State> states;  // b(s) > 0, in increasing order
+  std::vector<double> cdf;    // Σ of b over states[0..i]
+  State sample(Rng& rng) const;
+};
+BeliefSampler make_belief_sampler(const Belief& b);
+
+// The simulator the Environment MCTS copies and steps: satisfies planning::SimulatorEnvironment.
+// Its "state" is the last observation; the hidden state is drawn from the root belief on the
+// first step and then follows T. Borrows the model and the root's sampler (both must outlive it).
+class BeliefSimulator {
+ public:
+  BeliefSimulator(const BeliefSimulatorModel& model, const BeliefSampler& root);
+
+  // Draws s from the root belief if this is the first step, then r = R(s,a), s′ ~ T, o ~ Z;
+  // returns {o, r, terminated = o ends the history, false}.
+  mdp::StepResult step(Action a, Rng& rng);
+  std::span<const Action> legal_actions(State /*observation*/) const { return model_->actions(); }
+  State hidden_state() const { return state_; }  // −1 before the first step
+
+ private:
+  const BeliefSimulatorModel* model_;
+  const BeliefSampler* root_;
+  State state_ = -1;
+};
+
+static_assert(planning::SimulatorEnvironment<BeliefSimulator>);
+
+struct BeliefMctsOptions {
+  int iterations = 1000;    // simulations per real step, ≥ 1
+  double uct_c = -1.0;      // ≥ 0; negative: max R(s,a) − min R(s,a) (Silver & Veness use the
+                            // range of returns)
+  int depth = 50;           // steps below the root, tree and rollout together, ≥ 1
+  double gamma = -1.0;      // [0, 1]; negative: the POMDP's γ
+  int max_nodes = 1 << 20;  // the search stops early once its tree is this large, ≥ 2
+};
+
+// Throws InvalidOption naming the option and its allowed range.
+void validate(const BeliefMctsOptions& options);
+
+class BeliefMctsController {
+ public:
+  // Borrows `pomdp` (it must outlive the controller). The belief starts at b₀.
+  BeliefMctsController(const FinitePomdp& pomdp, BeliefMctsOptions options = {});
+
+  // Searches from belief b; the root's actions with their visits and Q.
+  planning::EnvironmentMctsResult plan(const Belief& b, Rng& rng);
+  // Plans from the current belief and returns the most visited action.
+  Action act(Rng& rng);
+  // After acting a and seeing o: b ← SE(b, a, o) (throws ImpossibleObservation if P(o|b,a) = 0).
+  void observe(Action a, Observation o);
+  void reset() { belief_ = pomdp_->initial_belief(); }
+  const Belief& belief() const { return belief_; }
+  const BeliefMctsOptions& options() const { return options_; }  // uct_c and γ resolved
+
+ private:
+  const FinitePomdp* pomdp_;
+  BeliefMctsOptions options_;
+  std::shared_ptr<const BeliefSimulatorModel> model_;
+  planning::EnvironmentMcts<BeliefSimulator> mcts_;
+  BeliefSampler root_;
+  Belief belief_;
+};
+
+// A BeliefPolicy for evaluate_policy: each call searches from the belief it is given with a
+// search of its own, so it may be called from several threads at once. Borrows `pomdp`.
+BeliefPolicy belief_mcts_policy(const FinitePomdp& pomdp, BeliefMctsOptions options = {});
+
+}  // namespace rl::pomdp
