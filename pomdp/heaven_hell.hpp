@@ -25,8 +25,10 @@
 // Q(b, sense) = −c + γ Σ_s b(s) V*(s), and every belief reached from b₀ knows the cell (the moves
 // are deterministic, b₀ knows the start). Each of the six cells has a wall or the grid's edge on
 // some side, and bumping into it is Q(b, bump) = 0 + γ Σ_s b(s) V*(s) > Q(b, sense) as c > 0.
-// (In done every action gives 0 and changes nothing: done is absorbing with reward 0.) A planner
-// in belief space (exact value iteration, PBVI, POMCP) asks.
+// (In done every action gives 0 and changes nothing: done is absorbing with reward 0.) In fact
+// QMDP walks up, one step left to (0,1), and bumps into the wall there for ever: bumping is worth
+// γ·½(1 + γ²) = 0.9037 to it, a step back right γ² = 0.9025, and an exit ½ − ½ = 0. A planner in
+// belief space asks: PBVI with 8 or more expansions finds 0.640 (pomdp/pbvi.hpp).
 #pragma once
 
 #include <vector>

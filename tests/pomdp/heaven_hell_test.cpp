@@ -8,6 +8,8 @@
 #include "core/errors.hpp"
 #include "pomdp/belief.hpp"
 #include "pomdp/evaluation.hpp"
+#include "pomdp/pbvi.hpp"
+#include "pomdp/qmdp.hpp"
 #include "tabular/value_iteration.hpp"
 
 namespace rl::pomdp {
@@ -129,6 +131,34 @@ TEST(HeavenHell, AskingThePriestIsWorthMoreThanGuessing) {
     EXPECT_EQ(e.steps, 4);
   }
   EXPECT_NEAR(guessed.mean, 0.0, 4 * guessed.standard_error);  // 4 standard errors
+}
+
+// The solvers in belief space: PBVI (with enough expansions to reach the beliefs after the
+// priest's answer) finds the asking plan and its value −0.1·γ + γ⁶ = 0.640092; QMDP's policy,
+// run for 30 steps, never asks: it walks up, one step left, and bumps into the wall above (0,1)
+// for ever (γ·½(1 + γ²) = 0.9037 for bumping against γ² = 0.9025 for a step right), worth 0.
+TEST(HeavenHell, PbviAsksThePriestAndQmdpNeverDoes) {
+  const FinitePomdp p = heaven_hell().pomdp;
+  const double asked = -0.1 * 0.95 + std::pow(0.95, 6);
+  const PbviResult solved = pbvi(p, {.expansions = 10});
+  EXPECT_NEAR(solved.value.value(p.initial_belief()), asked, 1e-6);
+  const ValueFunction pbvi_value = solved.value;
+  const BeliefPolicy by_pbvi = [pbvi_value](const Belief& b, Rng&) { return pbvi_value.action(b); };
+  const EpisodeTrace pbvi_trace = trace_episode(p, by_pbvi, {.horizon = 30});
+  ASSERT_GE(pbvi_trace.steps.size(), 2u);
+  EXPECT_EQ(pbvi_trace.steps[0].action, kHeavenHellDown);
+  EXPECT_EQ(pbvi_trace.steps[1].action, kHeavenHellSense);
+  EXPECT_NEAR(evaluate_policy(p, by_pbvi, {.episodes = 20, .horizon = 30}).mean, asked, 1e-6);
+
+  const ValueFunction qmdp_value = qmdp(p).value;
+  const BeliefPolicy by_qmdp = [qmdp_value](const Belief& b, Rng&) { return qmdp_value.action(b); };
+  for (std::uint64_t episode = 0; episode < 4; ++episode) {
+    const EpisodeTrace trace = trace_episode(p, by_qmdp, {.horizon = 30}, episode);
+    for (const TraceStep& step : trace.steps) {
+      EXPECT_NE(step.action, kHeavenHellSense) << "step " << step.t;
+    }
+    EXPECT_EQ(trace.summary.discounted_return, 0.0);
+  }
 }
 
 TEST(HeavenHell, BadOptionsThrowNamingTheOptionAndItsRange) {
