@@ -973,7 +973,11 @@ class PomdpParser {
     try {
       return b.build();
     } catch (const InvalidModel& e) {
-      throw InvalidModel(source_ + ": " + e.what());
+      // "tiger: T(·|s=...) sums to 0.9, not 1" -> "pomdps/tiger.pomdp: T(·|s=...) ...".
+      std::string_view what = e.what();
+      const std::string model_prefix = model_name(source_) + ": ";
+      if (what.starts_with(model_prefix)) what.remove_prefix(model_prefix.size());
+      throw InvalidModel(source_ + ": " + std::string(what));
     }
   }
 

@@ -64,7 +64,8 @@
 //
 //   R(s,a) = Σ_s′ T(s′|s,a) Σ_o Z(o|s′,a) R(a,s,s′,o)
 //
-// (exactly the number V when R(a,s,s′,o) = V for every s′ and o, as in `R: a : s : * : * V`).
+// (exactly the number V when R(a,s,s′,o) = V for every o and every s′ with T(s′|s,a) > 0, as in
+// `R: a : s : * : * V`: no rounding from the sums).
 // This is the reward every solver of the toolkit maximises in expectation; a file whose rewards
 // depend on s′ or o is read faithfully, but written back as R(s,a).
 //
@@ -73,7 +74,8 @@
 // range, a row or matrix with the wrong number of entries, a missing preamble item, a bad number,
 // a probability outside [0, 1], an entry in the wrong place. A text that parses but is not a valid
 // model (a row of T or Z that does not sum to 1 within 1e-9, a start that does not) makes
-// PomdpBuilder::build() throw rl::InvalidModel, whose message is prefixed with the file name.
+// PomdpBuilder::build() throw rl::InvalidModel, whose message starts with the file name:
+//   "pomdps/mine.pomdp: T(·|s=tiger-left, a=listen) sums to 0.9, not 1".
 // Nothing else is thrown (std::bad_alloc aside): a file may declare at most kMaxPomdpEntries
 // matrix entries, S·S·A + S·O·A.
 #pragma once

@@ -392,6 +392,10 @@ TEST(PomdpFormatSyntax, FreeLayoutCommentsAndNumbers) {
       "observations: dark light\r\nT: * identity\r\nO: * uniform");
   EXPECT_EQ(b.transition(1), Eigen::Matrix2d::Identity());
   EXPECT_EQ(b.rewards(), Eigen::Matrix2d::Zero());  // `values:` is optional: reward
+  // Numbers without a digit on one side of the point.
+  const FinitePomdp c = parse(kTiny + "start: .25 .75\nT: * identity\nO: * : * 1. 0\n");
+  EXPECT_EQ(c.initial_belief(), Eigen::Vector2d(0.25, 0.75));
+  EXPECT_EQ(c.observation(1), (Eigen::Matrix2d() << 1, 0, 1, 0).finished());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -573,8 +577,7 @@ TEST(PomdpFormatErrors, InvalidModelsComeFromTheBuilderWithTheFileName) {
           "O: * uniform\n");
     ADD_FAILURE() << "no InvalidModel";
   } catch (const InvalidModel& e) {
-    EXPECT_THAT(e.what(), StartsWith("test.pomdp: "));
-    EXPECT_THAT(e.what(), HasSubstr("T(·|s=left, a=stay) sums to 0.9, not 1"));
+    EXPECT_EQ(std::string(e.what()), "test.pomdp: T(·|s=left, a=stay) sums to 0.9, not 1");
   }
   EXPECT_THROW(parse(kTiny + "T: * identity\n"), InvalidModel);  // Z is 0 everywhere
   EXPECT_THROW(parse(kTiny + "start: 0.5 0.6\n" + kValidDynamics), InvalidModel);
