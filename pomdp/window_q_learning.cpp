@@ -129,8 +129,9 @@ tabular::Update WindowQLearning::observe(Action a, double reward, Observation o,
                           .truncated = false});
 }
 
-std::vector<double> train_window_q_learning(const FinitePomdp& pomdp, WindowQLearning& agent,
-                                            const WindowTrainingOptions& options, Rng& rng) {
+std::vector<double> train_window_q_learning(
+    const FinitePomdp& pomdp, WindowQLearning& agent, const WindowTrainingOptions& options,
+    Rng& rng, const std::function<void(const WindowEpisode&)>& observer) {
   if (options.episodes < 1) {
     throw_invalid_option("WindowTrainingOptions.episodes", std::to_string(options.episodes),
                          ">= 1");
@@ -152,17 +153,21 @@ std::vector<double> train_window_q_learning(const FinitePomdp& pomdp, WindowQLea
   for (int episode = 0; episode < options.episodes; ++episode) {
     agent.start_episode();
     State s = sample_state(pomdp.initial_belief(), rng);
-    double total = 0.0;
-    for (int t = 0; t < options.max_steps && !absorbing[static_cast<std::size_t>(s)]; ++t) {
+    WindowEpisode info;
+    info.episode = episode;
+    while (info.steps < options.max_steps && !absorbing[static_cast<std::size_t>(s)]) {
       const Action a = agent.act(rng);
       const double r = pomdp.reward(s, a);
       s = sample_next_state(pomdp, s, a, rng);
       const Observation o = sample_observation(pomdp, a, s, rng);
       agent.observe(a, r, o, absorbing[static_cast<std::size_t>(s)]);
-      total += r;
+      info.total_reward += r;
+      info.steps += 1;
     }
+    info.terminated = absorbing[static_cast<std::size_t>(s)];
     agent.end_episode();
-    returns.push_back(total);
+    returns.push_back(info.total_reward);
+    if (observer) observer(info);
   }
   return returns;
 }

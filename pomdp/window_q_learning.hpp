@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -95,11 +96,20 @@ struct WindowTrainingOptions {
   int max_steps = 100;  // per episode (then truncated), ≥ 1
 };
 
+// What an observer of train_window_q_learning sees after each episode.
+struct WindowEpisode {
+  int episode = 0;            // 0, 1, ...
+  double total_reward = 0.0;  // Σ r_t
+  int steps = 0;
+  bool terminated = false;  // reached an absorbing zero-reward state (else truncated)
+};
+
 // Runs episodes on the POMDP (the hidden state from b₀, then T and Z; the agent sees only the
 // observations and rewards), ending an episode when the hidden state becomes absorbing with
 // reward 0 (terminated) or after max_steps (truncated). Returns each episode's total reward.
-std::vector<double> train_window_q_learning(const FinitePomdp& pomdp, WindowQLearning& agent,
-                                            const WindowTrainingOptions& options, Rng& rng);
+std::vector<double> train_window_q_learning(
+    const FinitePomdp& pomdp, WindowQLearning& agent, const WindowTrainingOptions& options,
+    Rng& rng, const std::function<void(const WindowEpisode&)>& observer = {});
 
 // The exact expected discounted return Σ_{t<H} γ^t r_t of the greedy window policy
 // (greedy_action, ties to the lowest action) from b₀, by propagating the distribution over

@@ -130,9 +130,14 @@ TEST(WindowQLearning, MemoryCorridorNeedsAWindowLongerThanTheCorridor) {
       WindowQLearning agent(corridor.num_observations(), corridor.num_actions(),
                             {.memory = memory, .alpha = 0.5, .gamma = g, .epsilon = 0.1});
       Rng rng(seed);
-      const std::vector<double> returns =
-          train_window_q_learning(corridor, agent, {.episodes = 1000, .max_steps = 30}, rng);
+      int observed = 0;
+      const std::vector<double> returns = train_window_q_learning(
+          corridor, agent, {.episodes = 1000, .max_steps = 30}, rng, [&](const WindowEpisode& e) {
+            EXPECT_EQ(e.episode, observed++);
+            EXPECT_GE(e.steps, length + 3);  // the walk to the junction and the turn
+          });
       ASSERT_EQ(returns.size(), 1000u);
+      EXPECT_EQ(observed, 1000);
       const double value = window_policy_value(corridor, agent, 30, g);
       if (memory <= length) {
         EXPECT_LE(value, 0.5 * best + 1e-12) << "memory " << memory << ", seed " << seed;
