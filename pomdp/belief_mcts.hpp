@@ -18,6 +18,12 @@
 // The controller acts in the real POMDP: at each step it plans from the current exact belief,
 // takes the most visited root action, and updates the belief with update_belief (pomdp/belief.hpp)
 // on the real observation. Everything is deterministic under the rng passed in.
+//
+// The rollouts are uniformly random, so the depth matters: on tiger a random step costs about
+// −30 whatever the belief, and below a deep tree the rollouts' noise hides the few points
+// between opening after one listen and after two. Depth 3 (listen, listen, open) plays tiger
+// well, depth 10 opens too early (measured in tests/pomdp/belief_mcts_test.cpp). Silver & Veness
+// use rollouts with domain knowledge for the same reason.
 #pragma once
 
 #include <memory>

@@ -1,7 +1,8 @@
 // A gridworld in which the agent senses only the walls around it: the classic "robot in a maze
 // with noisy wall sensors" of the POMDP literature (Littman, Cassandra & Kaelbling 1995,
-// "Learning policies for partially observable environments: scaling up"; Thrun, Burgard & Fox
-// 2005, "Probabilistic Robotics", ch. 8, for sensors that read each wall wrongly at a rate).
+// "Learning policies for partially observable environments: scaling up", whose hallway problems
+// observe the walls in the four directions; Thrun, Burgard & Fox 2005, "Probabilistic Robotics",
+// ch. 7-8, for Markov localization on a grid with a sensor that errs at a known rate).
 //
 // From a gridworld FiniteMdp with a GridLayout (mdp::build_gridworld of a map, or a catalogue
 // problem) the POMDP has the same states, actions, transitions T(s′|s,a) and expected rewards

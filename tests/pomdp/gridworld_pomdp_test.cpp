@@ -173,6 +173,15 @@ TEST(GridworldPomdp, BadOptionsThrowNamingTheOptionAndItsRange) {
     EXPECT_THAT(e.what(), HasSubstr("GridworldPomdpOptions.gamma = 1.5: allowed: [0, 1]"));
   }
   EXPECT_THROW(wall_sensing_maze({.sensor_noise = std::nan("")}), InvalidOption);
+  // An MDP that is not drawn on a grid has no walls to sense.
+  mdp::MdpBuilder b(1, 1);
+  b.add_transition(0, 0, 1.0, 0, -1.0);
+  try {
+    make_gridworld_pomdp(b.build());
+    FAIL() << "no exception";
+  } catch (const InvalidModel& e) {
+    EXPECT_THAT(e.what(), HasSubstr("has no GridLayout"));
+  }
 }
 
 }  // namespace
