@@ -600,7 +600,7 @@ class PomdpParser {
     return out;
   }
 
-  // A name or index of `k`, or `*` when `wildcard` (-1). `role` names it for messages ("the end
+  // A name or index of `k`, or `*` (-1) when `wildcard`. `role` names it for messages ("an end
   // state").
   int reference(Kind k, bool wildcard, std::string_view role) {
     const Token& t = next();
@@ -636,7 +636,7 @@ class PomdpParser {
   void parse_start() {
     belief_.assign(static_cast<std::size_t>(states_.size()), 1.0 / states_.size());
     if (!peek_word("start")) return;
-    start_token_ = next();
+    next();
     const int n = states_.size();
     if (peek_word("include") || peek_word("exclude")) {
       const bool include = peek().text == "include";
@@ -987,7 +987,6 @@ class PomdpParser {
 
   std::optional<Token> discount_token_;
   std::optional<Token> values_token_;
-  std::optional<Token> start_token_;
   double discount_ = 0.0;
   double sign_ = 1.0;  // -1 for `values: cost`
   Declaration states_;
