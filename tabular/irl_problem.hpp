@@ -75,21 +75,21 @@ struct FeatureGridworldOptions {
   double slip = 0.0;  // each move goes sideways with probability slip/2 each way, [0, 0.5]
 };
 
-// A 10×10 grid, goal G at the top right (terminal), four moves (up down left right; a move off
-// the grid stays). Two features: φ_step(s) = 1 on every non-terminal cell and φ_mud(s) = 1 on the
-// mud cells (M below), both 0 at G. The hidden reward θ* = (−1, −4): a step costs 1, a step out of
-// mud 5. Every cell is a state (numbered 10·row + col).
+// A 10×10 grid, goal G at the top left (terminal), four moves (up down left right; a move off
+// the grid stays). Two features: φ_step(s) = 1 on every non-terminal cell and φ_mud(s) = 1 on
+// the mud cells (M below), both 0 at G. The hidden reward θ* = (−1, −3): a step costs 1, a step
+// out of mud 4. Every cell is a state (numbered 10·row + col).
 //
-//   row 0   .......MMG      The demonstrations start in the lower left quarter (rows 5-9,
-//   row 1   ..MMM..M..      columns 0-4, the `demo_starts`); the expert's shortest ways from
-//   row 2   ..MMM.....      there never cross the right-hand column, so behaviour cloning has
-//   row 3   ..........      nothing to copy at, say, (9,9).
-//   row 4   MMMMM..MMM
-//   row 5   ..........
-//   row 6   .....MMM..
-//   row 7   ..MM......
-//   row 8   ..MM...MMM
-//   row 9   ..........
+//   row 0   G.........      A band of mud across row 4 with a way round at (4,9). The expert
+//   row 1   ......M...      wades through it when going round costs more than 3 extra steps
+//   row 2   ..MM..M...      (from (5,7) and everything left of it) and goes round when it costs
+//   row 3   ..........      2 (from (5,8)), so its demonstrations pin 2 < θ_mud/θ_step < 4.
+//   row 4   MMMMMMMMM.      They start at the S cells (`demo_starts`: the lower left block and
+//   row 5   SSSSS.SSS.      (5,6), (5,7), (5,8)); none of them passes the lower right corner
+//   row 6   SSSSS.....      (rows 6-9, columns 5-9 but (5,5)), so behaviour cloning has
+//   row 7   SSSSS.MM..      nothing to copy there.
+//   row 8   SSSSS.....
+//   row 9   SSSSS.....
 struct FeatureGridworld {
   mdp::FiniteMdp mdp;                      // the dynamics; its own rewards are −1 a step (unused)
   Eigen::MatrixXd features;                // S × K
