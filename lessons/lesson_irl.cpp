@@ -497,19 +497,16 @@ int run_lesson_irl(int argc, char** argv) {
 
 // The tour's picture: the gap of MaxEnt IRL shrinking, and the policy agreement it reaches.
 void preview_irl(rl::cli::Output& out) {
-  rl::lessons::IrlSettings s{.iterations = 150, .seed = out.seed()};
+  const rl::lessons::IrlSettings s{.seed = out.seed()};
   const rl::lessons::IrlProblem problem = rl::lessons::make_irl_problem(s);
   const rl::lessons::RecoveredReward r = rl::lessons::recover_reward(problem, s);
-  std::vector<double> gap;
-  for (std::size_t i = 0; i < r.history.size(); i += 4) gap.push_back(std::log10(r.history[i].gap));
-  out.line(rl::text::styled_text(fmt::format("  MaxEnt IRL, log10 of the gap over {} steps: {}",
-                                             s.iterations, rl::text::sparkline(gap, out.style())),
-                                 out.style()));
-  out.line(rl::text::styled_text(
-      fmt::format("  recovered mud cost {:.2f} steps (hidden: 3); its optimal policy is the "
-                  "expert's in {} of {} states",
-                  r.mud_ratio, r.agreeing_states, r.states),
-      out.style()));
+  std::vector<double> gap;  // one mark per 6 steps
+  for (std::size_t i = 0; i < r.history.size(); i += 6) gap.push_back(std::log10(r.history[i].gap));
+  out.line(tx(out, fmt::format("  MaxEnt IRL, log10 of the gap, {} steps: {}", s.iterations,
+                               rl::text::sparkline(gap, out.style()))));
+  out.line(tx(out, fmt::format("  recovered mud cost {:.2f} steps (hidden: 3); its optimal policy "
+                               "is the expert's in {} of {} states",
+                               r.mud_ratio, r.agreeing_states, r.states)));
 }
 
 const rl::cli::Registrar registrar{

@@ -81,14 +81,14 @@ struct FeatureGridworldOptions {
 // out of mud 4. Every cell is a state (numbered 10·row + col).
 //
 //   row 0   G.........      A band of mud across row 4 with a way round at (4,9). The expert
-//   row 1   ......M...      wades through it when going round costs more than 3 extra steps
-//   row 2   ..MM..M...      (from (5,7) and everything left of it) and goes round when it costs
+//   row 1   ......M...      wades through it where going round costs more than 3 extra steps
+//   row 2   ..MM..M...      (from (5,7) and everything left of it) and goes round where it costs
 //   row 3   ..........      2 (from (5,8)), so its demonstrations pin 2 < θ_mud/θ_step < 4.
 //   row 4   MMMMMMMMM.      They start at the S cells (`demo_starts`: the lower left block and
-//   row 5   SSSSS.SSS.      (5,6), (5,7), (5,8)); none of them passes the lower right corner
-//   row 6   SSSSS.....      (rows 6-9, columns 5-9 but (5,5)), so behaviour cloning has
-//   row 7   SSSSS.MM..      nothing to copy there.
-//   row 8   SSSSS.....
+//   row 5   SSSSS.SSS.      (5,6), (5,7), (5,8)) and move only up and left, except for the one
+//   row 6   SSSSS.....      step right from (5,8); so none of them ever enters the lower right
+//   row 7   SSSSS.MM..      block (rows 6-9, columns 5-9), where behaviour cloning has nothing
+//   row 8   SSSSS.....      to copy.
 //   row 9   SSSSS.....
 struct FeatureGridworld {
   mdp::FiniteMdp mdp;                      // the dynamics; its own rewards are −1 a step (unused)

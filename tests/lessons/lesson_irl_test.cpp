@@ -3,11 +3,17 @@
 #include "lessons/lesson_irl.hpp"
 
 #include <cmath>
+#include <iostream>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "lessons/cli/lesson_app.hpp"
+#include "lessons/cli/registry.hpp"
+#include "lessons/text/style.hpp"
 #include "mdp/policy.hpp"
 
 namespace rl::lessons {
@@ -121,6 +127,72 @@ TEST(LessonIrl, SameSeedSameNumbers) {
   ASSERT_EQ(a.demos.size(), b.demos.size());
   for (std::size_t i = 0; i < a.demos.size(); ++i) EXPECT_EQ(a.demos[i].states, b.demos[i].states);
   EXPECT_EQ(recover_reward(a, s).theta, recover_reward(b, s).theta);
+}
+
+// Runs lesson-irl in-process and returns what it printed on stdout.
+std::string run_irl(std::vector<std::string> args, int* exit_code) {
+  args.insert(args.begin(), "lesson-irl");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::ostringstream captured;
+  std::ostringstream errors;
+  std::streambuf* saved = std::cout.rdbuf(captured.rdbuf());
+  std::streambuf* saved_err = std::cerr.rdbuf(errors.rdbuf());
+  *exit_code = cli::run_lesson("lesson-irl", static_cast<int>(args.size()), argv.data());
+  std::cout.rdbuf(saved);
+  std::cerr.rdbuf(saved_err);
+  return captured.str();
+}
+
+void expect_fits(const std::string& text, bool ascii, std::size_t max_lines) {
+  std::istringstream in(text);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line); ++lines) {
+    EXPECT_LE(text::display_width(line), 100) << line;
+    if (!ascii) continue;
+    for (const char ch : line) {
+      ASSERT_LT(static_cast<unsigned char>(ch), 128u) << "non-ASCII with --ascii: " << line;
+    }
+  }
+  EXPECT_LE(lines, max_lines);
+  EXPECT_GT(lines, 0u);
+}
+
+TEST(LessonIrl, OutputFitsOneHundredColumnsAndIsAsciiWithAscii) {
+  for (const bool ascii : {false, true}) {
+    std::vector<std::string> args = {"--quick", "--color", "never"};
+    if (ascii) args.push_back("--ascii");
+    int rc = -1;
+    const std::string out = run_irl(args, &rc);
+    ASSERT_EQ(rc, 0);
+    expect_fits(out, ascii, 400);
+    EXPECT_NE(out.find("What to notice"), std::string::npos);
+  }
+  int rc = -1;
+  EXPECT_EQ(run_irl({"--horizon", "0"}, &rc), "");
+  EXPECT_EQ(rc, 2);
+}
+
+TEST(LessonIrl, PreviewIsAFewLines) {
+  for (const bool ascii : {false, true}) {
+    bool found = false;
+    for (const cli::LessonInfo& info : cli::registered_lessons()) {
+      if (info.name != "lesson-irl") continue;
+      found = true;
+      EXPECT_EQ(info.order, 47);
+      ASSERT_NE(info.preview, nullptr);
+      std::ostringstream printed;
+      std::istringstream no_input;
+      cli::CommonOptions options;
+      options.color = cli::ColorMode::Never;
+      options.ascii = ascii;
+      cli::Output out(options, printed, no_input);
+      info.preview(out);
+      expect_fits(printed.str(), ascii, 8);
+    }
+    EXPECT_TRUE(found);
+  }
 }
 
 }  // namespace

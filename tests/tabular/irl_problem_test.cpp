@@ -2,6 +2,7 @@
 #include "tabular/irl_problem.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,23 @@ TEST(IrlProblem, HiddenRewardOptimalValuesByHand) {
   EXPECT_NEAR(vi.values[99], -18.0, 1e-9);            // (9,9): up column 9 and along row 3, no mud
   EXPECT_TRUE(vi.optimal_actions.contains(58, 3));    // (5,8): right, round the mud
   EXPECT_TRUE(vi.optimal_actions.contains(57, kUp));  // (5,7): up, into it
+}
+
+// The expert's demonstrations move only up and left (and right once from (5,8)), so they never
+// enter the lower right block, whatever the seed.
+TEST(IrlProblem, DemonstrationsNeverEnterTheLowerRightBlock) {
+  const FeatureGridworld w = feature_gridworld();
+  const mdp::TabularPolicy expert =
+      value_iteration(state_reward_mdp(w.mdp, w.features * w.true_theta), {.gamma = 1.0}).policy;
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    Rng rng(seed);
+    const Eigen::VectorXd visits =
+        state_visit_counts(100, sample_demonstrations(w.mdp, expert, w.demo_starts, 100, 30, rng));
+    for (int row = 6; row <= 9; ++row) {
+      for (int col = 5; col <= 9; ++col) EXPECT_EQ(visits[10 * row + col], 0.0) << row << col;
+    }
+    EXPECT_GT(visits[59], 0.0);  // (5,9), on the way round from (5,8)
+  }
 }
 
 TEST(IrlProblem, StateRewardMdpKeepsTheDynamics) {
