@@ -89,8 +89,15 @@ void say(rl::cli::Output& out, const std::string& text) {
 std::string reward_policy_block(rl::cli::Output& out, const FiniteMdp& mdp,
                                 const Eigen::VectorXd& reward,
                                 const rl::tabular::ActionSets& actions, const std::string& title,
-                                int precision) {
-  const rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+                                int precision, const std::vector<State>& starts = {}) {
+  rl::text::GridShape shape = rl::cli::grid_shape(mdp);
+  if (!starts.empty()) {  // mark the demonstrations' start cells "S"
+    shape.labels.resize(static_cast<std::size_t>(shape.rows * shape.cols));
+    for (const State s : starts) {
+      shape.labels[static_cast<std::size_t>(mdp.grid()->state_cell[static_cast<std::size_t>(s)])] =
+          "S";
+    }
+  }
   const std::vector<std::uint16_t> arrows = rl::cli::arrows_on_grid(mdp, to_lists(actions));
   std::string block;
   for (int p = precision; p >= 0; --p) {
@@ -281,7 +288,9 @@ void print_recovered_reward(cli::Output& out, const IrlProblem& problem,
                        w.demo_starts.size(), visited, mdp.num_states()));
   out.line();
   out.line(reward_policy_block(out, mdp, recovered.true_reward, problem.expert_actions,
-                               "hidden reward θ*ᵀφ(s) and the expert's optimal actions", 0));
+                               "hidden reward θ*ᵀφ(s) and the expert's optimal actions "
+                               "(S: where demonstrations start)",
+                               0, w.demo_starts));
   out.heading(
       tx(out, "Maximum-entropy IRL (Ziebart et al. 2008)"),
       tx(out, "Fit θ so that paths are exponentially more likely the more reward they collect"));
@@ -390,6 +399,19 @@ void print_feature_matching(cli::Output& out, const IrlProblem& problem,
                        "nearest μ_E.",
                        r.closest));
   say(out, "  distance = ‖μ_E − μ̄⁽ⁱ⁾‖; the margin t of iteration i is the distance after i − 1.");
+  // Policies whose reward pays for a mud cell (w_step + w_mud > 0) stay in the mud band for ever.
+  std::string mud_loving;
+  for (const tabular::ApprenticeshipIteration& it : r.iterations) {
+    if (it.iteration > 0 && it.weights[0] + it.weights[1] > 0.0) {
+      mud_loving += (mud_loving.empty() ? "" : ", ") + std::to_string(it.iteration);
+    }
+  }
+  if (!mud_loving.empty()) {
+    say(out, fmt::format("  The reward of policies {} pays for a mud cell (w_step + w_mud > 0), so "
+                         "they stay in the",
+                         mud_loving));
+    say(out, "  mud for ever (μ(π) step = 1/(1 − γ)); they only correct the mixture.");
+  }
   out.pause("feature matching");
 }
 

@@ -62,9 +62,11 @@ Eigen::VectorXd discounted_feature_expectations(const mdp::FiniteMdp& mdp,
   for (State t : mdp.terminal_states()) d[t] = 0.0;
   Eigen::VectorXd next = Eigen::VectorXd::Zero(mdp.num_states());
   Eigen::VectorXd mu = Eigen::VectorXd::Zero(features.cols());
+  Eigen::VectorXd step_features(features.cols());
   double discount = 1.0;  // γ^t
   while (discount * d.sum() / (1.0 - gamma) >= tolerance) {
-    mu.noalias() += discount * (features.transpose() * d);  // γ^t Σ_s d_t(s) φ(s)
+    step_features.noalias() = features.transpose() * d;  // Σ_s d_t(s) φ(s)
+    mu += discount * step_features;                      // γ^t Σ_s d_t(s) φ(s)
     next.setZero();
     for (State s = 0; s < mdp.num_states(); ++s) {
       if (d[s] == 0.0) continue;
