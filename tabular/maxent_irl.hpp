@@ -16,13 +16,16 @@
 //   ascent          θ ← θ + η ∇L                    (plain), or
 //                   |θ_k| ← |θ_k| exp(η sign(θ_k) ∇L_k)   (exponentiated, signs kept)
 //
-// Terminal states end a path: V_t(s) = r(s) there and they pass no mass on. Everything is in log
+// Algorithm 1 keeps the local action probabilities of its last backward iteration for every step;
+// here π_t depends on the steps left, which makes D exactly the visitation of paths of at most T
+// states. Terminal states end a path: V_t(s) = r(s) there and they pass no mass on. All is in log
 // space, so large rewards and long horizons do not overflow. With deterministic dynamics the
 // gradient is exactly that of the demonstrations' mean log-likelihood
 // L(θ) = mean_ζ Σ_t log π_t(a_t|s_t) = mean_ζ θᵀf_ζ − log Z(s_0), provided each demonstration ends
 // in a terminal state or visits exactly T states (otherwise the missing tail counts against it).
-// With stochastic dynamics it is the paper's approximation (eq. 6: the dynamics are taken as
-// independent of the path's reward).
+// With stochastic dynamics it is the gradient of the paper's approximate path distribution for
+// non-deterministic MDPs, P(ζ) ∝ exp(θᵀf_ζ) Π_t p(s_{t+1}|s_t,a_t), whose partition function the
+// backward pass computes.
 #pragma once
 
 #include <functional>
@@ -102,7 +105,8 @@ MaxEntIrlIteration maxent_evaluate(const mdp::FiniteMdp& mdp, const Eigen::Matri
                                    const Eigen::VectorXd& theta, int horizon);
 
 // MaxEnt IRL one gradient step at a time. Validates everything in the constructor and holds its
-// buffers, so a step allocates nothing inside the passes.
+// buffers, so a step allocates nothing inside the passes. Keeps a pointer to `mdp`, which must
+// outlive it; the features and demonstrations are copied.
 class MaxEntIrl {
  public:
   MaxEntIrl(const mdp::FiniteMdp& mdp, Eigen::MatrixXd features,
