@@ -44,9 +44,9 @@ void validate_demonstrations(const FiniteMdp& mdp, std::span<const Demonstration
     const Demonstration& d = demos[i];
     const int length = d.length();
     if (length < 1 || (max_states > 0 && length > max_states)) {
-      throw InvalidModel(
-          fmt::format("{}: demonstration {} visits {} states: allowed: 1 to {} (the horizon)",
-                      where, i, length, max_states > 0 ? max_states : length));
+      throw InvalidModel(fmt::format(
+          "{}: demonstration {} visits {} states: allowed: {}", where, i, length,
+          max_states > 0 ? fmt::format("1 to {} (the horizon)", max_states) : "at least 1"));
     }
     if (d.actions.size() + 1 != d.states.size()) {
       throw InvalidModel(fmt::format(
