@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <stdexcept>
+
 #include "core/errors.hpp"
 #include "pomdp/linear_program.hpp"
 
@@ -67,6 +69,10 @@ Witness find_witness(const Eigen::VectorXd& alpha, const std::vector<AlphaVector
   Eigen::VectorXd c = Eigen::VectorXd::Zero(n);
   c(n - 1) = 1.0;
   const LpResult r = maximize(c, a, rhs);
+  if (r.status != LpStatus::optimal) {
+    // The program is bounded (b lies in the simplex, d below L + |g|), so this is rounding.
+    throw std::runtime_error("the witness linear program failed numerically (reported unbounded)");
+  }
   w.belief = Belief::Zero(n);
   double last = 1.0;
   for (int s = 0; s + 1 < n; ++s) {

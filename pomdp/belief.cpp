@@ -11,7 +11,7 @@ namespace rl::pomdp {
 namespace {
 
 int sample_index(const double* p, int n, Rng& rng) {
-  double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  double u = uniform01(rng);
   for (int i = 0; i < n; ++i) {
     if (u < p[i]) return i;
     u -= p[i];
@@ -77,7 +77,7 @@ State sample_state(const Belief& b, Rng& rng) {
 State sample_next_state(const FinitePomdp& pomdp, State s, Action a, Rng& rng) {
   // The row T(·|s,a) is strided in the column-major matrix: walk it in place.
   const Eigen::MatrixXd& t = pomdp.transition(a);
-  double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  double u = uniform01(rng);
   const int n = static_cast<int>(t.cols());
   int last = n - 1;
   for (int next = 0; next < n; ++next) {
@@ -91,7 +91,7 @@ State sample_next_state(const FinitePomdp& pomdp, State s, Action a, Rng& rng) {
 
 Observation sample_observation(const FinitePomdp& pomdp, Action a, State next, Rng& rng) {
   const Eigen::MatrixXd& z = pomdp.observation(a);
-  double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  double u = uniform01(rng);
   const int n = static_cast<int>(z.cols());
   int last = n - 1;
   for (int o = 0; o < n; ++o) {

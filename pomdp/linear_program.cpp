@@ -12,7 +12,7 @@
 namespace rl::pomdp {
 
 namespace {
-constexpr double kEps = 1e-11;  // a reduced cost or pivot entry smaller than this counts as 0
+constexpr double kEps = 1e-9;  // a reduced cost or pivot entry this small counts as 0
 }
 
 LpResult maximize(const Eigen::VectorXd& c, const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
@@ -48,28 +48,34 @@ LpResult maximize(const Eigen::VectorXd& c, const Eigen::MatrixXd& a, const Eige
   for (int j = 0; j < n; ++j) nonbasic[static_cast<std::size_t>(j)] = j;
 
   LpResult result;
+  // Dantzig's rule (the most negative reduced cost) takes few pivots, so little rounding builds
+  // up; after many pivots without end it falls back to Bland's rule, which cannot cycle.
+  const int bland_after = 10 * (m + n);
   for (;;) {
-    // Bland's rule: the entering variable is the lowest label with a negative reduced cost.
+    const bool bland = result.pivots >= bland_after;
     int enter = -1;
     for (int j = 0; j < n; ++j) {
-      if (t(m, j) < -kEps && (enter < 0 || nonbasic[static_cast<std::size_t>(j)] <
-                                               nonbasic[static_cast<std::size_t>(enter)])) {
+      if (!(t(m, j) < -kEps)) continue;
+      if (enter < 0 ||
+          (bland ? nonbasic[static_cast<std::size_t>(j)] < nonbasic[static_cast<std::size_t>(enter)]
+                 : t(m, j) < t(m, enter))) {
         enter = j;
       }
     }
     if (enter < 0) break;  // optimal
-    // The ratio test; ties broken by the lowest basic label (Bland).
-    int leave = -1;
-    double best = std::numeric_limits<double>::infinity();
+    // The ratio test. Among rows whose ratio ties with the least, the largest pivot entry (the
+    // numerically safest), or with Bland's rule the lowest basic label.
+    double least = std::numeric_limits<double>::infinity();
     for (int i = 0; i < m; ++i) {
-      if (t(i, enter) > kEps) {
-        const double ratio = t(i, n) / t(i, enter);
-        if (ratio < best - kEps ||
-            (ratio <= best + kEps && leave >= 0 &&
-             basic[static_cast<std::size_t>(i)] < basic[static_cast<std::size_t>(leave)])) {
-          best = ratio;
-          leave = i;
-        }
+      if (t(i, enter) > kEps) least = std::min(least, t(i, n) / t(i, enter));
+    }
+    int leave = -1;
+    for (int i = 0; i < m; ++i) {
+      if (!(t(i, enter) > kEps) || t(i, n) / t(i, enter) > least + kEps) continue;
+      if (leave < 0 ||
+          (bland ? basic[static_cast<std::size_t>(i)] < basic[static_cast<std::size_t>(leave)]
+                 : t(i, enter) > t(leave, enter))) {
+        leave = i;
       }
     }
     if (leave < 0) {

@@ -1,7 +1,7 @@
-// A small dense linear program, solved by the simplex method (Dantzig; Bland's rule, so it never
-// cycles). Exact POMDP value iteration needs one LP per candidate α-vector to find a belief where
-// it is the best (Lark's filter, pomdp/alpha_vectors.hpp): a handful of variables and at most a
-// few hundred constraints, which a dense tableau handles well.
+// A small dense linear program, solved by the simplex method (Dantzig's rule, then Bland's, which
+// never cycles). Exact POMDP value iteration needs one LP per candidate α-vector to find a belief
+// where it is the best (Lark's filter, pomdp/alpha_vectors.hpp): a handful of variables and at most
+// a few hundred constraints, which a dense tableau handles well.
 //
 //   maximise cᵀx  subject to  A x ≤ b,  x ≥ 0,   with b ≥ 0
 //
