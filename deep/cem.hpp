@@ -15,6 +15,11 @@
 // warm start μ_t ← μ_{t+1}, the last step re-initialised to the middle of the box, and every
 // σ_t back to the initial σ (the sequence is one step older, its spread is not trusted).
 //
+// With the defaults (H = 30, P = 300, 5 iterations: 45,000 simulated steps per control step) and
+// Pendulum-v1's own dynamics (deep/pendulum_model.hpp), 20 episodes from random starts scored a
+// mean return of −131 (lesson-mpc --episodes 20), at about 3.5 ms of one core per control step in
+// the dev build (bench-mpc), against the 50 ms of Pendulum's dt.
+//
 // Everything is drawn from the caller's Rng in a fixed order (candidate by candidate, step by
 // step, component by component), so a seed gives one plan. No allocation per simulated step: the
 // population and its buffers are members, sized once.

@@ -214,14 +214,16 @@ void print_true_model(rl::cli::Output& out, const Settings& s, int episode_steps
   out.notice(fmt::format(
       "both planners evaluate the same number of candidate sequences per step (the candidates "
       "column), so the difference is in where they look. Random shooting draws every sequence "
-      "afresh and keeps the best. With a short horizon the search space is small and the two are "
-      "alike; as H grows the space grows exponentially, a uniform draw is rarely good, and the "
-      "best of random shooting's draws stops improving, while CEM, spending its budget in {} "
-      "rounds each centred on the elites of the last and starting from the previous step's plan "
-      "shifted by one step, keeps finding better sequences. A return above -200 is what a trained "
-      "policy reaches (the best known policies score about -150). The time is that of one plan "
-      "on one core, against Pendulum's 50 ms step. With few episodes the means are noisy "
-      "(--episodes 20 narrows them).",
+      "afresh and keeps the best; as H grows the space of sequences grows exponentially and a "
+      "uniform draw is rarely good. CEM spends its budget in {} rounds, each centred on the "
+      "elites of the last, and starts from the previous step's plan shifted by one step, so at the "
+      "longer horizons it finds better plans. A short horizon is myopic: when no plan within it "
+      "sees the pendulum reach the top, CEM, which settles on one plan and keeps it, "
+      "can stay hanging for a whole episode (look at the worst column), where random shooting's "
+      "fresh noise sometimes kicks it loose. A return above -200 is what a trained policy "
+      "reaches (the best known policies score about -150). The time is that of one plan on one "
+      "core, against Pendulum's 50 ms step; with few episodes the means are noisy (try "
+      "--episodes 20).",
       s.iterations));
 }
 
@@ -317,27 +319,30 @@ void print_model_based(rl::cli::Output& out, const std::vector<rl::lessons::Mode
   out.table(t);
 
   if (mb.size() > 1) {
-    rl::text::Table seeds{
-        .title = fmt::format("Return at {} steps for {} seeds", budget, mb.size()),
-        .columns = {"model-based", "SAC"},
-        .row_label_header = "seed",
-        .row_labels = {},
-        .rows = {},
-        .precision = {1, 1}};
+    rl::text::Table seeds;
+    seeds.title = fmt::format("Return at {} steps and steps to {:.0f}, {} seeds", budget,
+                              kModelBasedThreshold, mb.size());
+    seeds.columns = {"model-based", "steps to -300", "SAC", "steps to -300"};
+    seeds.row_label_header = "seed";
+    seeds.precision = {1, 0, 1, 0};
     int mb_ok = 0, sac_ok = 0;
     for (std::size_t k = 0; k < mb.size(); ++k) {
       mb_ok += mb[k].final_score >= kModelBasedThreshold ? 1 : 0;
-      rl::text::Cell sac_cell;
+      std::vector<rl::text::Cell> row = {mb[k].final_score, reached(mb[k].steps_to_threshold)};
       if (k < sac.size()) {
-        sac_cell = sac[k].final_score;
+        row.emplace_back(sac[k].final_score);
+        row.push_back(reached(sac[k].steps_to_threshold));
         sac_ok += sac[k].final_score >= kModelBasedThreshold ? 1 : 0;
+      } else {
+        row.resize(4);
       }
-      seeds.add_row(std::to_string(k + 1), {mb[k].final_score, sac_cell});
+      seeds.add_row(std::to_string(k + 1), row);
     }
-    seeds.add_row(">= -300",
-                  {fmt::format("{} of {}", mb_ok, mb.size()),
-                   sac.empty() ? rl::text::Cell{}
-                               : rl::text::Cell{fmt::format("{} of {}", sac_ok, sac.size())}});
+    const auto tally = [&](int ok, std::size_t n) -> rl::text::Cell {
+      if (n == 0) return {};
+      return fmt::format("{} of {}", ok, n);
+    };
+    seeds.add_row("end >= -300", {tally(mb_ok, mb.size()), {}, tally(sac_ok, sac.size()), {}});
     out.table(seeds);
   }
 
@@ -428,8 +433,8 @@ int run_lesson_mpc(int argc, char** argv) {
       "  apply a_0");
   out.formula("random shooting:   N sequences drawn from U[-2, 2]^H, keep the best");
   out.formula(
-      "CEM:  a = clip(mu + sigma eps);  mu, sigma <- mean, std of the elites;  next step: "
-      "mu shifted by one");
+      "CEM:  a = clip(mu + sigma eps);  mu, sigma <- mean, std of the elites;  warm start: "
+      "shift mu");
   print_true_model(out, s, episode_steps);
   out.pause("the true model");
 
