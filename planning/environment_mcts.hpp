@@ -12,6 +12,9 @@
 //   3. Simulation  from the new state, random actions until the episode ends or max_depth;
 //   4. Backup      every edge on the path gets the discounted return from it on,
 //                  G = r + γ·G', and Q(s,a) = W(s,a) / N(s,a) is their mean.
+// A simulator may choose the rollout's actions itself: if it has `Action rollout_action(State,
+// Rng&)`, the simulation step takes those instead of uniformly random ones (a rollout policy
+// with domain knowledge, as Silver & Veness's POMCP uses; see pomdp/belief_mcts.hpp).
 // Transitions may be stochastic: each action keeps the next states it has led to, each a node.
 // Q is in the units of the returns, so c should be of the order of their range.
 #pragma once
@@ -249,8 +252,12 @@ class EnvironmentMcts {
     for (; depth < options_.max_depth; ++depth) {
       const std::span<const Action> legal = sim.legal_actions(s);
       if (legal.empty()) break;
-      const Action a =
-          legal[static_cast<std::size_t>(rl::uniform_int(rng, static_cast<int>(legal.size())))];
+      Action a = -1;
+      if constexpr (requires { sim.rollout_action(s, rng); }) {
+        a = sim.rollout_action(s, rng);  // the simulator's own rollout policy
+      } else {
+        a = legal[static_cast<std::size_t>(rl::uniform_int(rng, static_cast<int>(legal.size())))];
+      }
       const mdp::StepResult r = sim.step(a, rng);
       g += discount * r.reward;
       discount *= options_.gamma;

@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "pomdp/belief.hpp"
+#include "pomdp/qmdp.hpp"
 
 namespace rl::pomdp {
 
@@ -109,7 +110,43 @@ BeliefSampler make_belief_sampler(const Belief& b) {
   }
   if (sampler.states.empty()) throw InvalidModel("make_belief_sampler: the belief has no mass");
   for (double& c : sampler.cdf) c /= sum;  // the last entry is 1 exactly
+  sampler.belief = b / sum;
   return sampler;
+}
+
+BeliefTracker::BeliefTracker(const FinitePomdp& pomdp, Eigen::MatrixXd q_mdp)
+    : pomdp_(&pomdp), q_(std::move(q_mdp)) {
+  if (q_.rows() != pomdp.num_states() || q_.cols() != pomdp.num_actions()) {
+    throw InvalidModel(
+        fmt::format("BeliefTracker: Q_MDP is {}x{}, the POMDP has {} states and {} "
+                    "actions",
+                    q_.rows(), q_.cols(), pomdp.num_states(), pomdp.num_actions()));
+  }
+  belief_ = pomdp.initial_belief();
+  predicted_.resize(pomdp.num_states());
+}
+
+void BeliefTracker::update(Action a, Observation o) {
+  // b′ ∝ Z(o|·,a) ∘ (Tᵀ b), in place in the two preallocated vectors.
+  predicted_.noalias() = pomdp_->transition(a).transpose() * belief_;
+  predicted_.array() *= pomdp_->observation(a).col(o).array();
+  const double p = predicted_.sum();
+  if (p > 0.0) {
+    belief_ = predicted_ / p;
+  }
+}
+
+Action BeliefTracker::qmdp_action() const {
+  Action best = 0;
+  double best_value = q_.col(0).dot(belief_);
+  for (Action a = 1; a < static_cast<Action>(q_.cols()); ++a) {
+    const double v = q_.col(a).dot(belief_);
+    if (v > best_value) {
+      best_value = v;
+      best = a;
+    }
+  }
+  return best;
 }
 
 State BeliefSampler::sample(Rng& rng) const {
@@ -117,8 +154,9 @@ State BeliefSampler::sample(Rng& rng) const {
   return states[static_cast<std::size_t>(i)];
 }
 
-BeliefSimulator::BeliefSimulator(const BeliefSimulatorModel& model, const BeliefSampler& root)
-    : model_(&model), root_(&root) {
+BeliefSimulator::BeliefSimulator(const BeliefSimulatorModel& model, const BeliefSampler& root,
+                                 BeliefTracker* tracker)
+    : model_(&model), root_(&root), tracker_(tracker) {
   for (State s : root.states) {
     if (s < 0 || s >= model.num_states()) {
       throw InvalidModel(fmt::format(
@@ -131,12 +169,20 @@ mdp::StepResult BeliefSimulator::step(Action a, Rng& rng) {
   if (state_ < 0) {
     // Root sampling: this iteration's world starts from a state drawn from the root belief.
     state_ = root_->sample(rng);
+    if (tracker_ != nullptr) tracker_->reset(root_->belief);
   }
   const double r = model_->reward(state_, a);                      // R(s,a)
   const State next = model_->sample_next_state(state_, a, rng);    // s′ ~ T(·|s,a)
   const Observation o = model_->sample_observation(a, next, rng);  // o ~ Z(·|s′,a)
   state_ = next;
+  if (tracker_ != nullptr) tracker_->update(a, o);
   return {o, r, model_->ends_history(o), false};
+}
+
+Action BeliefSimulator::rollout_action(State /*observation*/, Rng& rng) {
+  if (tracker_ != nullptr) return tracker_->qmdp_action();
+  // The same draw as the Environment MCTS's own random rollout.
+  return uniform_int(rng, model_->num_actions());
 }
 
 void validate(const BeliefMctsOptions& options) {
@@ -190,12 +236,15 @@ BeliefMctsController::BeliefMctsController(const FinitePomdp& pomdp, BeliefMctsO
       options_(resolved(pomdp, options)),
       model_(std::make_shared<const BeliefSimulatorModel>(pomdp)),
       mcts_(search_options(options_)),
+      tracker_(options_.rollout == BeliefRollout::qmdp
+                   ? std::make_unique<BeliefTracker>(pomdp, qmdp(pomdp).q)
+                   : nullptr),
       belief_(pomdp.initial_belief()) {}
 
 planning::EnvironmentMctsResult BeliefMctsController::plan(const Belief& b, Rng& rng) {
   check_belief(*pomdp_, b, "the belief to plan from");
   root_ = make_belief_sampler(b);
-  const BeliefSimulator simulator(*model_, root_);
+  const BeliefSimulator simulator(*model_, root_, tracker_.get());
   return mcts_.search(simulator, root_state(*model_), rng);
 }
 
@@ -210,9 +259,14 @@ void BeliefMctsController::observe(Action a, Observation o) {
 BeliefPolicy belief_mcts_policy(const FinitePomdp& pomdp, BeliefMctsOptions options) {
   const BeliefMctsOptions o = resolved(pomdp, options);
   auto model = std::make_shared<const BeliefSimulatorModel>(pomdp);
-  return [model, o](const Belief& b, Rng& rng) {
+  // QMDP's Q once; each call (each search) has its own tracker, so calls may run concurrently.
+  auto q = std::make_shared<const Eigen::MatrixXd>(
+      o.rollout == BeliefRollout::qmdp ? qmdp(pomdp).q : Eigen::MatrixXd());
+  return [model, q, o, &pomdp](const Belief& b, Rng& rng) {
     const BeliefSampler root = make_belief_sampler(b);
-    const BeliefSimulator simulator(*model, root);
+    std::unique_ptr<BeliefTracker> tracker =
+        o.rollout == BeliefRollout::qmdp ? std::make_unique<BeliefTracker>(pomdp, *q) : nullptr;
+    const BeliefSimulator simulator(*model, root, tracker.get());
     planning::EnvironmentMcts<BeliefSimulator> mcts(search_options(o));
     return mcts.search(simulator, root_state(*model), rng).best_action;
   };

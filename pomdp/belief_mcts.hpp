@@ -23,7 +23,9 @@
 // −30 whatever the belief, and below a deep tree the rollouts' noise hides the few points
 // between opening after one listen and after two. Depth 3 (listen, listen, open) plays tiger
 // well, depth 10 opens too early (measured in tests/pomdp/belief_mcts_test.cpp). Silver & Veness
-// use rollouts with domain knowledge for the same reason.
+// use rollouts with domain knowledge for the same reason; BeliefRollout::qmdp is such a rollout
+// (the QMDP action on the simulated history's belief, BeliefTracker below), with which the search
+// plays tiger well at any depth and asks the priest in heaven and hell.
 #pragma once
 
 #include <memory>
@@ -77,7 +79,30 @@ class BeliefSimulatorModel {
 struct BeliefSampler {
   std::vector<State> states;  // b(s) > 0, in increasing order
   std::vector<double> cdf;    // Σ of b over states[0..i]
+  Belief belief;              // the belief itself (for a rollout policy that tracks it)
   State sample(Rng& rng) const;
+};
+
+// A rollout policy that acts on the belief of the simulated history: the QMDP action
+// argmax_a Σ_s b(s) Q_MDP(s,a), with b updated exactly (b′ ∝ Z(o|·,a) ∘ Tᵀb) at every simulated
+// step, in the tree and below it. Random rollouts see no value in a question whose answer pays
+// only several steps later (heaven and hell: the priest is 2 steps away, heaven 5 more); QMDP
+// rollouts walk to the goal once the belief knows it, so the tree sees what the answer is worth.
+// The search owns one tracker; every simulator copy of that search shares it (a search is
+// single-threaded), so copies stay small and steps allocate nothing.
+class BeliefTracker {
+ public:
+  BeliefTracker(const FinitePomdp& pomdp, Eigen::MatrixXd q_mdp);  // borrows pomdp
+  void reset(const Belief& root) { belief_ = root; }
+  void update(Action a, Observation o);  // b ← SE(b, a, o), left unchanged if P(o|b,a) = 0
+  Action qmdp_action() const;            // argmax_a b·Q(·,a), the first of equals
+  const Belief& belief() const { return belief_; }
+
+ private:
+  const FinitePomdp* pomdp_;
+  Eigen::MatrixXd q_;
+  Belief belief_;
+  Belief predicted_;
 };
 BeliefSampler make_belief_sampler(const Belief& b);
 
@@ -86,21 +111,32 @@ BeliefSampler make_belief_sampler(const Belief& b);
 // first step and then follows T. Borrows the model and the root's sampler (both must outlive it).
 class BeliefSimulator {
  public:
-  BeliefSimulator(const BeliefSimulatorModel& model, const BeliefSampler& root);
+  BeliefSimulator(const BeliefSimulatorModel& model, const BeliefSampler& root,
+                  BeliefTracker* tracker = nullptr);
 
   // Draws s from the root belief if this is the first step, then r = R(s,a), s′ ~ T, o ~ Z;
   // returns {o, r, terminated = o ends the history, false}.
   mdp::StepResult step(Action a, Rng& rng);
   std::span<const Action> legal_actions(State /*observation*/) const { return model_->actions(); }
   State hidden_state() const { return state_; }  // −1 before the first step
+  // With a tracker: the rollout's action is its QMDP action on the simulated history's belief
+  // (the Environment MCTS calls this instead of drawing a random action).
+  Action rollout_action(State observation, Rng& rng);
 
  private:
   const BeliefSimulatorModel* model_;
   const BeliefSampler* root_;
+  BeliefTracker* tracker_ = nullptr;
   State state_ = -1;
 };
 
 static_assert(planning::SimulatorEnvironment<BeliefSimulator>);
+
+// How the simulation step below the tree picks its actions.
+enum class BeliefRollout {
+  random,  // uniformly random actions (plain POMCP)
+  qmdp,    // the QMDP action on the simulated history's belief (BeliefTracker)
+};
 
 struct BeliefMctsOptions {
   int iterations = 1000;    // simulations per real step, ≥ 1
@@ -109,6 +145,7 @@ struct BeliefMctsOptions {
   int depth = 50;           // steps below the root, tree and rollout together, ≥ 1
   double gamma = -1.0;      // [0, 1]; negative: the POMDP's γ
   int max_nodes = 1 << 20;  // the search stops early once its tree is this large, ≥ 2
+  BeliefRollout rollout = BeliefRollout::random;
 };
 
 // Throws InvalidOption naming the option and its allowed range.
@@ -135,6 +172,7 @@ class BeliefMctsController {
   std::shared_ptr<const BeliefSimulatorModel> model_;
   planning::EnvironmentMcts<BeliefSimulator> mcts_;
   BeliefSampler root_;
+  std::unique_ptr<BeliefTracker> tracker_;  // with BeliefRollout::qmdp
   Belief belief_;
 };
 

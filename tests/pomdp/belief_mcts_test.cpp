@@ -153,6 +153,37 @@ TEST(BeliefMcts, PolicyBeatsAlwaysListeningAndIsThreadIndependent) {
       << one.mean << " ± " << one.standard_error;
 }
 
+// Heaven and hell: the priest's answer pays only 5 steps after it is given, beyond what random
+// rollouts see, so plain POMCP wanders; with QMDP rollouts on the simulated belief, a rollout that
+// starts after the answer walks to heaven, and the search asks. 10 episodes of 20 steps at 2000
+// simulations a step: every one asks and earns the optimum −0.1γ + γ⁶ = 0.640092 (the search's
+// noise at this budget is far below the 0.09 between the best plan and the next-best one, so a
+// correct search fails this with negligible probability).
+TEST(BeliefMcts, QmdpRolloutsMakeItAskThePriestInHeavenAndHell) {
+  const HeavenHell hh = heaven_hell();
+  const FinitePomdp& p = hh.pomdp;
+  const BeliefPolicy guided =
+      belief_mcts_policy(p, {.iterations = 2000, .rollout = BeliefRollout::qmdp});
+  for (std::uint64_t episode = 0; episode < 10; ++episode) {
+    const EpisodeTrace t = trace_episode(p, guided, {.horizon = 20, .seed = 1}, episode);
+    ASSERT_GE(t.steps.size(), 2u);
+    EXPECT_EQ(t.steps[0].action, kHeavenHellDown) << "episode " << episode;
+    EXPECT_EQ(t.steps[1].action, kHeavenHellSense) << "episode " << episode;
+    EXPECT_NEAR(t.summary.discounted_return, -0.1 * 0.95 + std::pow(0.95, 6), 1e-12)
+        << "episode " << episode;
+  }
+}
+
+TEST(BeliefMcts, TrackerFollowsTheExactBeliefUpdate) {
+  const FinitePomdp p = tiger();
+  BeliefTracker tracker(p, Eigen::MatrixXd::Zero(2, 3));
+  tracker.reset(p.initial_belief());
+  tracker.update(0, 0);
+  tracker.update(0, 0);
+  EXPECT_NEAR(tracker.belief()(0), 0.7225 / 0.745, 1e-15);  // 0.85² / (0.85² + 0.15²)
+  EXPECT_THROW(BeliefTracker(p, Eigen::MatrixXd::Zero(3, 3)), InvalidModel);
+}
+
 TEST(BeliefMcts, BadOptionsThrowNamingTheOptionAndItsRange) {
   using ::testing::HasSubstr;
   const FinitePomdp t = tiger();
