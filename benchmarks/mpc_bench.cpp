@@ -12,6 +12,9 @@
 // BM_CemStep_Ensemble: CEM through a learned ensemble at ModelBasedOptions' defaults (3 members
 // of {64} ReLU, H = 15, P = 200, 3 iterations): 135 forward passes of 200 columns.
 // Each run steps the pendulum with the planned torque, so the warm start is exercised.
+// Measured on one idle core (taskset -c 1), dev build (-O2) / -O3 -march=native: CEM with the true
+// model 2.3 / 2.4 ms, random shooting 1.1 / 1.2 ms, CEM through the ensemble 4.4 / 2.5 ms per
+// control step. The true model's cost is mostly sin, fmod and the Box-Muller draws.
 #include <benchmark/benchmark.h>
 
 #include <memory>

@@ -17,8 +17,8 @@
 //
 // With the defaults (H = 30, P = 300, 5 iterations: 45,000 simulated steps per control step) and
 // Pendulum-v1's own dynamics (deep/pendulum_model.hpp), 20 episodes from random starts scored a
-// mean return of −131 (lesson-mpc --episodes 20), at about 3.5 ms of one core per control step in
-// the dev build (bench-mpc), against the 50 ms of Pendulum's dt.
+// mean return of −131 (lesson-mpc --episodes 20), at 2.3 ms of one core per control step in the
+// dev build (bench-mpc; the same with -O3 -march=native), against the 50 ms of Pendulum's dt.
 //
 // Everything is drawn from the caller's Rng in a fixed order (candidate by candidate, step by
 // step, component by component), so a seed gives one plan. No allocation per simulated step: the

@@ -19,12 +19,12 @@
 //
 // Cost, at the defaults (3 members of {64} ReLU units, CEM with H = 15, P = 200, 3 iterations):
 // one member's forward pass over the population is ≈ 2·(4·64 + 64·3)·200 ≈ 0.18 MFLOP, and a
-// control step makes K·H·I = 135 of them, ≈ 24 MFLOP: ≈ 5 ms at ~5 GFLOP/s (bench-mpc: 6.2 ms in
-// the dev build). A 5,000-step run plans 4,000 steps, ≈ 25 s; the fits (2,000 + 500 per episode
-// Adam steps of 64 transitions per member) take about a second in all. Measured on Pendulum-v1
-// (lesson-mpc --seeds 5): seeds 1–5 passed a mean of −300 over their last five planned
-// episodes after 1,400, 1,800, 1,200, 1,200 and 1,200 steps and stood at −240, −129, −120, −195
-// and −121 after 5,000; SAC with its defaults passed −300 after 3,500–4,500 steps.
+// control step makes K·H·I = 135 of them, ≈ 24 MFLOP: ≈ 5 ms at ~5 GFLOP/s (bench-mpc: 4.4 ms in
+// the dev build, 2.5 ms with -O3 -march=native). A 5,000-step run plans 4,000 steps, ≈ 25 s; the
+// fits (2,000 + 500 per episode Adam steps of 64 transitions per member) take about a second in
+// all. Measured on Pendulum-v1 (lesson-mpc --seeds 5): seeds 1–5 passed a mean of −300 over their
+// last five planned episodes after 1,400, 1,800, 1,200, 1,200 and 1,200 steps and stood at −240,
+// −129, −120, −195 and −121 after 5,000; SAC with its defaults passed −300 after 3,500–4,500 steps.
 #pragma once
 
 #include <Eigen/Core>
