@@ -508,7 +508,7 @@ void preview_mpc(rl::cli::Output& out) {
     if (st.truncated) break;
   }
   std::vector<double> shown;
-  for (std::size_t t = 0; t < height.size(); t += 2) shown.push_back(height[t]);
+  for (std::size_t t = 0; t < height.size(); t += 3) shown.push_back(height[t]);
   out.line(fmt::format("  height of the tip, CEM through Pendulum's own dynamics: {}",
                        rl::text::sparkline(shown, out.style())));
   out.line(

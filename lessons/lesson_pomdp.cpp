@@ -617,7 +617,7 @@ void print_solver_comparison(cli::Output& out, const std::vector<ComparisonRow>&
   out.table(table);
   say(out,
       "Exact value iteration is the reference where it fits, but its vectors multiply with the "
-      "horizon: heaven and hell needs hundreds by horizon 8, and on the maze its horizon-3 policy "
+      "horizon: heaven and hell needs hundreds by horizon 7, and on the maze its horizon-3 policy "
       "gives up early. PBVI keeps one vector per belief it has reached; belief MCTS plans afresh "
       "at every step. On tiger QMDP acts optimally (above), while the most likely state opens a "
       "door at every step: at b = 1/2 it is sure of a tiger it has not heard.");
@@ -702,20 +702,16 @@ int run_lesson_pomdp(int argc, char** argv) {
   return 0;
 }
 
-// The tour's picture: tiger's belief after two listens that agree and one that does not.
+// The tour's picture: tiger's belief after listens that agree and one that does not.
 void preview_pomdp(rl::cli::Output& out) {
-  const rl::lessons::TigerListening l =
-      rl::lessons::tiger_listening(rl::pomdp::tiger(), {"hear-left", "hear-left", "hear-right"});
-  std::vector<std::string> labels = {"b0"};
-  std::vector<double> values = {l.initial_left};
+  const rl::lessons::TigerListening l = rl::lessons::tiger_listening(
+      rl::pomdp::tiger(), {"hear-left", "hear-left", "hear-right", "hear-left"});
+  std::string beliefs = fmt::format("{:.2f}", l.initial_left);
   for (const rl::lessons::ListenStep& s : l.steps) {
-    labels.push_back("then " + s.observation);
-    values.push_back(s.tiger_left);
+    beliefs += fmt::format(" {} {:.2f}", s.observation == "hear-left" ? "L" : "R", s.tiger_left);
   }
-  out.print(rl::text::render_bar_chart(
-      labels, values,
-      {.title = "Tiger: b(tiger-left) after each listen", .width = 50, .precision = 4},
-      out.style()));
+  out.line("  tiger's b(tiger-left) as it hears L(eft) or R(ight): " + beliefs);
+  out.line("  the agent never sees the tiger; it plans on this belief (alpha-vectors, PBVI, MCTS)");
 }
 
 const rl::cli::Registrar registrar{

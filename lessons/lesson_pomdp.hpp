@@ -91,7 +91,7 @@ struct HeavenHellRun {
 
 struct QmdpSettings {
   double epsilon = 1e-7;       // exact value iteration on tiger
-  int exact_horizon = 8;       // exact value iteration on heaven and hell (the shortest plan
+  int exact_horizon = 7;       // exact value iteration on heaven and hell (the shortest plan
                                // that asks and reaches heaven is 7 steps)
   int pbvi_expansions = 10;    // heaven and hell's belief chain is 7 steps long
   int mcts_iterations = 2000;  // per step
@@ -191,7 +191,7 @@ struct ComparisonSettings {
   int mcts_iterations = 2000;
   int horizon = 60;
   double tiger_epsilon = 1e-7;
-  int heaven_hell_exact_horizon = 8;
+  int heaven_hell_exact_horizon = 7;  // the shortest plan that asks and reaches heaven
   int maze_exact_horizon = 3;
   int maze_expansions = 6;  // PBVI's on the maze (61 beliefs; 10 would give about 1000)
   std::uint64_t seed = 1;

@@ -42,7 +42,9 @@ TEST_P(TourWalk, FitsAScreenOrTwoWithinOneHundredColumns) {
   const std::string out = run_tour(args, &rc);
   ASSERT_EQ(rc, 0);
   const std::vector<std::string> lines = lines_of(out);
-  EXPECT_LE(lines.size(), 160u) << "the walk should fit a screen or two";
+  // About ten lines a lesson.
+  EXPECT_LE(lines.size(), 10u * rl::cli::registered_lessons().size())
+      << "the walk should fit a screen or two";
   for (const std::string& line : lines) {
     EXPECT_LE(rl::text::display_width(line), 100) << line;
     if (GetParam()) {
