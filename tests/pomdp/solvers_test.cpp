@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "pomdp/alpha_vectors.hpp"
+#include "pomdp/heaven_hell.hpp"
 #include "pomdp/most_likely_state.hpp"
 #include "pomdp/pbvi.hpp"
 #include "pomdp/problems.hpp"
@@ -99,6 +100,23 @@ TEST(ExactValueIteration, FixedPointOfTheBackup) {
     const Belief b = left_belief(i / 20.0);
     EXPECT_NEAR(next.value(b), r.value.value(b), 1e-6) << "b(left) = " << i / 20.0;
   }
+}
+
+TEST(ExactValueIteration, HeavenAndHellAsksThePriestAtHorizonSeven) {
+  // The shortest plan that asks and reaches heaven: down, ask (−0.1 after one step), up, up, up,
+  // left, left into heaven (+1 on the 7th step): −0.1 γ + γ⁶ = 0.640092. Without asking every
+  // exit is a coin flip worth 0. The candidate vectors here are nearly parallel, which is what
+  // the simplex's pivoting rule must survive.
+  const HeavenHell hh = heaven_hell();
+  const ExactValueIterationResult r =
+      exact_value_iteration(hh.pomdp, {.horizon = 7, .epsilon = 0.0});
+  ASSERT_FALSE(r.exploded);
+  EXPECT_NEAR(r.value.value(hh.pomdp.initial_belief()), -0.1 * 0.95 + std::pow(0.95, 6), 1e-12);
+  EXPECT_EQ(r.value.action(hh.pomdp.initial_belief()), kHeavenHellDown);
+  // At horizon 6 heaven is out of reach after asking, so nothing beats 0.
+  const ExactValueIterationResult six =
+      exact_value_iteration(hh.pomdp, {.horizon = 6, .epsilon = 0.0});
+  EXPECT_NEAR(six.value.value(hh.pomdp.initial_belief()), 0.0, 1e-12);
 }
 
 TEST(Pbvi, WithinOnePercentOfExactOnTiger) {
