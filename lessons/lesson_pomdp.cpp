@@ -32,6 +32,7 @@
 #include "lessons/text/grid.hpp"
 #include "lessons/text/style.hpp"
 #include "lessons/text/table.hpp"
+#include "mdp/gridworld_map.hpp"
 #include "pomdp/belief.hpp"
 #include "pomdp/belief_mcts.hpp"
 #include "pomdp/evaluation.hpp"
@@ -223,7 +224,7 @@ void print_tiger_value_functions(cli::Output& out, const TigerValueFunctions& va
   out.table(table);
   say(out, fmt::format("Converged: sup_b |V_t(b) - V_t-1(b)| = {:.1e} after {} backups.",
                        values.difference, values.horizons.back().horizon) +
-               "Each vector is the value of one conditional plan (an action, then a plan for "
+               " Each vector is the value of one conditional plan (an action, then a plan for "
                "each observation); V is their upper envelope, convex in b: knowing more can only "
                "help. With a longer horizon the agent listens until it is surer (the thresholds "
                "move out), and the converged policy opens a door only after two more hearings on "
@@ -324,7 +325,7 @@ void print_qmdp_failure(cli::Output& out, const QmdpFailure& failure,
                fmt::format("tiger's side after one more step, for free, and its thresholds "
                            "differ ({:.2f} against {:.4f}). Yet no",
                            t.qmdp_open_right_above, t.exact_open_right_above) +
-               "belief that listening reaches lies between them (0.85, then 0.9698), so on tiger "
+               " belief that listening reaches lies between them (0.85, then 0.9698), so on tiger "
                "it acts as the exact policy does. Its real failure needs a problem where only a "
                "costly question tells.");
   out.line();
@@ -367,15 +368,31 @@ void print_qmdp_failure(cli::Output& out, const QmdpFailure& failure,
 // ---------------------------------------------------------------------------------------------
 
 MazeWalk maze_walk(const MazeSettings& settings) {
-  const pomdp::GridworldPomdp maze =
-      pomdp::wall_sensing_maze({.sensor_noise = settings.sensor_noise});
+  return maze_walk(pomdp::wall_sensing_maze({.sensor_noise = settings.sensor_noise}), settings);
+}
+
+MazeWalk maze_walk(const pomdp::GridworldPomdp& maze, const MazeSettings& settings) {
   const FinitePomdp& p = maze.pomdp;
   const pomdp::QmdpSolution q = pomdp::qmdp(p);
   const pomdp::EpisodeTrace trace = pomdp::trace_episode(
       p, value_function_policy(q.value), {.horizon = settings.max_steps, .seed = settings.seed}, 0);
   MazeWalk walk;
+  walk.name = p.name().substr(0, p.name().find(" (walls sensed"));  // the map's own name
   walk.rows = maze.layout.rows;
   walk.cols = maze.layout.cols;
+  std::vector<int> pattern_count(pomdp::kNumWallPatterns, 0);
+  std::vector<int> patterns;
+  for (int c = 0; c < walk.rows * walk.cols; ++c) {
+    const State s = maze.layout.cell_state[static_cast<std::size_t>(c)];
+    if (s < 0 || maze.layout.cell_label[static_cast<std::size_t>(c)] == "G") continue;
+    const int pattern =
+        pomdp::wall_pattern(maze.layout, maze.layout.row_of(c), maze.layout.col_of(c));
+    ++pattern_count[static_cast<std::size_t>(pattern)];
+    patterns.push_back(pattern);
+  }
+  walk.patterns_repeat = std::all_of(patterns.begin(), patterns.end(), [&](int pattern) {
+    return pattern_count[static_cast<std::size_t>(pattern)] >= 2;
+  });
   for (int c = 0; c < walk.rows * walk.cols; ++c) {
     if (maze.layout.wall[static_cast<std::size_t>(c)]) walk.walls.push_back(c);
     if (maze.layout.cell_label[static_cast<std::size_t>(c)] == "G") walk.goal_cell = c;
@@ -410,10 +427,11 @@ MazeWalk maze_walk(const MazeSettings& settings) {
 }
 
 void print_maze_walk(cli::Output& out, const MazeWalk& walk, const MazeSettings& settings) {
-  out.heading("A maze seen only through its walls: the belief over cells",
-              fmt::format("each step reads the walls N, E, S, W around the agent, each bit wrong "
-                          "with probability {}",
-                          cli::number(settings.sensor_noise)));
+  out.heading(
+      fmt::format("Seen only through its walls: the belief over the cells of {}", walk.name),
+      fmt::format("each step reads the walls N, E, S, W around the agent, each bit wrong "
+                  "with probability {}",
+                  cli::number(settings.sensor_noise)));
   out.formula("b(cell) = sum of b(s) over the states of the cell; the agent acts by QMDP");
   // Compact pictures, two to a row: each cell is the belief in percent (a dot below 0.5 %),
   // @ the true cell, ### a wall, G the goal; drawn until the belief is sure of one cell.
@@ -465,12 +483,14 @@ void print_maze_walk(cli::Output& out, const MazeWalk& walk, const MazeSettings&
                    step.entropy_bits, step.top_belief});
   }
   out.table(table);
-  say(out,
-      fmt::format(
-          "@ marks the true cell, which the agent never sees; {}. Every wall pattern of this",
-          walk.reached_goal ? "it reached the goal" : "it has not reached the goal yet") +
-          "maze occurs at least twice, so a single reading fits several cells: it localises by "
-          "moving and reading again, and a misread wall (P(o | b, a) small) only slows it down.");
+  say(out, fmt::format(
+               "@ marks the true cell, which the agent never sees; {}. {}",
+               walk.reached_goal ? "it reached the goal" : "it has not reached the goal yet",
+               walk.patterns_repeat ? "Every wall pattern of this maze occurs at least twice, so a "
+                                      "single reading fits several cells:"
+                                    : "A single reading can fit several cells:") +
+               " it localises by moving and reading again, and a misread wall (P(o | b, a) small) "
+               "only slows it down.");
   out.line();
 }
 
@@ -528,7 +548,7 @@ void print_memory_study(cli::Output& out, const MemoryStudy& study,
                fmt::format("the same way whatever the sign said and earns at most half of that, "
                            "{:.3f}. The belief is a memory",
                            study.blind_bound) +
-               "of the whole history that never grows; a window is one that forgets.");
+               " of the whole history that never grows; a window is one that forgets.");
   out.line();
 }
 
@@ -633,6 +653,7 @@ struct Settings {
   int mcts_iterations = 2000;
   double sensor_noise = 0.1;
   int maze_steps = 15;
+  std::string map_file;  // --map FILE: the maze section on this gridworld
   int threads = 2;
 };
 
@@ -647,17 +668,40 @@ int run_lesson_pomdp(int argc, char** argv) {
   app.add_real("--sensor-noise", s.sensor_noise,
                "The maze: probability that each wall bit is read wrongly", 0.0, 0.5);
   app.add_count("--maze-steps", s.maze_steps, "The maze: steps of the traced walk", 1, 1000);
+  app.add_text("--map", s.map_file,
+               "The maze section on this gridworld map file, its walls sensed (see README)");
   app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
   if (auto exit_code = app.parse(argc, argv)) return *exit_code;
   rl::cli::Output& out = app.out();
   double epsilon = 1e-7;
   if (out.quick()) {
-    s.episodes = std::min(s.episodes, 20);
-    s.mcts_iterations = std::min(s.mcts_iterations, 200);
+    s.episodes = std::min(s.episodes, 10);
+    s.mcts_iterations = std::min(s.mcts_iterations, 100);
     s.maze_steps = std::min(s.maze_steps, 4);
-    epsilon = 1e-3;
+    epsilon = 0.05;
   }
   const rl::pomdp::FinitePomdp tiger = rl::pomdp::tiger();
+  // The maze, loaded and checked before anything is printed. QMDP needs γ < 1: a map without a
+  // discount (γ = 1) gets 0.95, as the built-in maze has.
+  std::string gamma_note;
+  rl::pomdp::GridworldPomdp maze_pomdp =
+      rl::pomdp::wall_sensing_maze({.sensor_noise = s.sensor_noise});
+  if (!s.map_file.empty()) {
+    const rl::mdp::FiniteMdp grid =
+        rl::mdp::build_gridworld(rl::mdp::load_gridworld_map(s.map_file));
+    std::optional<double> gamma;
+    if (grid.gamma() >= 1.0) {
+      gamma = 0.95;
+      gamma_note = fmt::format(
+          "note: {} has gamma = 1; the maze section uses 0.95 (QMDP needs "
+          "gamma < 1)",
+          s.map_file);
+    }
+    maze_pomdp =
+        rl::pomdp::make_gridworld_pomdp(grid, {.sensor_noise = s.sensor_noise,
+                                               .start = rl::pomdp::GridworldPomdpStart::uniform,
+                                               .gamma = gamma});
+  }
 
   rl::lessons::print_tiger_listening(
       out, rl::lessons::tiger_listening(
@@ -675,7 +719,8 @@ int run_lesson_pomdp(int argc, char** argv) {
   out.pause("QMDP");
   const rl::lessons::MazeSettings maze{
       .sensor_noise = s.sensor_noise, .max_steps = s.maze_steps, .seed = out.seed()};
-  rl::lessons::print_maze_walk(out, rl::lessons::maze_walk(maze), maze);
+  if (!gamma_note.empty()) out.line(gamma_note);
+  rl::lessons::print_maze_walk(out, rl::lessons::maze_walk(maze_pomdp, maze), maze);
   out.pause("the maze");
   rl::lessons::MemorySettings memory{.seed = out.seed(), .threads = s.threads};
   if (out.quick()) {
@@ -687,7 +732,9 @@ int run_lesson_pomdp(int argc, char** argv) {
   const rl::lessons::ComparisonSettings comparison{.episodes = s.episodes,
                                                    .mcts_episodes = std::min(s.episodes, 50),
                                                    .mcts_iterations = s.mcts_iterations,
+                                                   .horizon = out.quick() ? 30 : 60,
                                                    .tiger_epsilon = epsilon,
+                                                   .maze_expansions = out.quick() ? 5 : 6,
                                                    .seed = out.seed(),
                                                    .threads = s.threads};
   rl::lessons::print_solver_comparison(out, rl::lessons::solver_comparison(comparison), comparison);

@@ -10,6 +10,7 @@
 
 #include "pomdp/alpha_vectors.hpp"
 #include "pomdp/finite_pomdp.hpp"
+#include "pomdp/gridworld_pomdp.hpp"
 
 namespace rl::cli {
 class Output;
@@ -125,6 +126,8 @@ struct MazeStep {
 };
 
 struct MazeWalk {
+  std::string name;              // the maze's name
+  bool patterns_repeat = false;  // every free cell's wall pattern is another cell's too
   int rows = 0;
   int cols = 0;
   std::vector<int> walls;  // cells that are walls
@@ -139,8 +142,11 @@ struct MazeSettings {
   std::uint64_t seed = 1;
 };
 
-// One episode of the QMDP policy on the wall-sensing maze, traced.
+// One episode of the QMDP policy on a gridworld POMDP (pomdp/gridworld_pomdp.hpp), traced; the
+// first form on the built-in wall-sensing maze with settings.sensor_noise. Throws InvalidOption
+// when the maze's γ is 1 (QMDP's values must be finite).
 MazeWalk maze_walk(const MazeSettings& settings);
+MazeWalk maze_walk(const pomdp::GridworldPomdp& maze, const MazeSettings& settings);
 void print_maze_walk(cli::Output& out, const MazeWalk& walk, const MazeSettings& settings);
 
 // ---------------------------------------------------------------------------------------------
@@ -193,7 +199,7 @@ struct ComparisonSettings {
   double tiger_epsilon = 1e-7;
   int heaven_hell_exact_horizon = 7;  // the shortest plan that asks and reaches heaven
   int maze_exact_horizon = 3;
-  int maze_expansions = 6;  // PBVI's on the maze (61 beliefs; 10 would give about 1000)
+  int maze_expansions = 6;  // PBVI's on the maze (61 beliefs; 4 are too few, 10 give about 1000)
   std::uint64_t seed = 1;
   int threads = 2;
 };

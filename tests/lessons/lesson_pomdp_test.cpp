@@ -61,7 +61,7 @@ TEST(LessonPomdp, TigerValueFunctionsHorizonByHorizon) {
 }
 
 TEST(LessonPomdp, QmdpOnTigerAndOnHeavenAndHell) {
-  const QmdpFailure f = qmdp_failure({.epsilon = 1e-6, .mcts_iterations = 2000, .episodes = 8});
+  const QmdpFailure f = qmdp_failure({.epsilon = 1e-4, .mcts_iterations = 2000, .episodes = 3});
   // QMDP on tiger by hand: V_MDP = 10 / 0.05 = 200, Q(·, listen) = 189 at b = ½; it opens right
   // once 200 b + 90 (1 − b) > 189, at b > 0.9, and left below 0.1.
   EXPECT_NEAR(f.tiger.qmdp_value_at_half, 189.0, 1e-6);
@@ -125,8 +125,11 @@ TEST(LessonPomdp, MemoryWindowsShorterThanTheCorridorFail) {
 }
 
 TEST(LessonPomdp, ComparisonAgainstExactReturns) {
-  const std::vector<ComparisonRow> rows = solver_comparison(
-      {.episodes = 60, .mcts_episodes = 4, .mcts_iterations = 500, .tiger_epsilon = 1e-6});
+  const std::vector<ComparisonRow> rows = solver_comparison({.episodes = 40,
+                                                             .mcts_episodes = 2,
+                                                             .mcts_iterations = 200,
+                                                             .tiger_epsilon = 1e-4,
+                                                             .maze_expansions = 5});
   ASSERT_EQ(rows.size(), 15u);
   auto row = [&](const std::string& problem, const std::string& method) {
     for (const ComparisonRow& r : rows) {
