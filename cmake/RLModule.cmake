@@ -27,6 +27,21 @@ function(rl_target_warnings target)
   endif()
 endfunction()
 
+# rl_target_test_code(<target>): the flags of test code (tests/, the workbook's checks and run
+# programs), which is about half of what a build compiles. With RelWithDebInfo (the dev and asan
+# presets) it carries line tables only (-g1), not full debug information: a failing test still
+# gives file:line backtraces, the algorithms and lessons it tests keep -g, and the debug preset
+# has everything; -g1 compiles a test file about a quarter faster. Under the sanitizers it is
+# compiled without optimisation (-O0), about 40 % faster to compile, while the libraries and
+# lessons it runs stay at -O1. Every test target gets the same flags, so one precompiled header
+# still serves them all.
+function(rl_target_test_code target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:RelWithDebInfo>:-g1>)
+  if(RL_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()
+
 set_property(GLOBAL PROPERTY RL_INSTALLED_TARGETS "")
 
 # Precompiled headers. Most of a translation unit's compile time is spent parsing the standard

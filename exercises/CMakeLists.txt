@@ -70,6 +70,7 @@ foreach(dir ${exercise_dirs})
     rl_target_warnings(${lib})
   endforeach()
   target_link_libraries(exercise_${id}_checks PUBLIC GTest::gtest)
+  rl_target_test_code(exercise_${id}_checks)  # the test suite's flags, for its PCH
   target_compile_definitions(exercise_${id}_checks PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The checks compile with the test suite's flags and the functions with the lessons', so their
   # precompiled standard library, Eigen, fmt (and GoogleTest) serve the workbook too.
@@ -113,6 +114,7 @@ foreach(dir ${exercise_dirs})
       set(lesson_objects $<TARGET_OBJECTS:rl_lesson_body_${EXERCISE_LESSON}>)
     endif()
     rl_target_warnings(${lib})
+    rl_target_test_code(${lib})
     # The lesson section on the student's function, and on the reference solution (the section
     # a passing exercise should print; the suite runs it).
     foreach(variant run reference-run)

@@ -22,6 +22,7 @@ function(rl_add_test_folder folder)
   target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${target} PRIVATE RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rl_target_warnings(${target})
+  rl_target_test_code(${target})
   # Every test binary has the same flags, so the first one's PCH (GoogleTest, gmock, Eigen, fmt
   # and the standard headers) serves them all.
   if(RL_PCH)
