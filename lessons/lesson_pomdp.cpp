@@ -23,6 +23,7 @@
 
 #include <fmt/core.h>
 
+#include "core/errors.hpp"
 #include "core/rng.hpp"
 #include "lessons/cli/blocks.hpp"
 #include "lessons/cli/lesson_app.hpp"
@@ -42,6 +43,7 @@
 #include "pomdp/memory_corridor.hpp"
 #include "pomdp/most_likely_state.hpp"
 #include "pomdp/pbvi.hpp"
+#include "pomdp/pomdp_format.hpp"
 #include "pomdp/problems.hpp"
 #include "pomdp/qmdp.hpp"
 #include "pomdp/window_q_learning.hpp"
@@ -567,6 +569,7 @@ std::vector<ComparisonRow> solver_comparison(const ComparisonSettings& settings)
       {"heaven and hell", pomdp::heaven_hell().pomdp, settings.heaven_hell_exact_horizon, 10});
   problems.push_back({"maze", pomdp::wall_sensing_maze().pomdp, settings.maze_exact_horizon,
                       settings.maze_expansions});
+  for (const FinitePomdp& p : settings.more) problems.push_back({p.name(), p, -1, 8});
   std::vector<ComparisonRow> rows;
   for (const Problem& problem : problems) {
     const FinitePomdp& p = problem.pomdp;
@@ -587,16 +590,20 @@ std::vector<ComparisonRow> solver_comparison(const ComparisonSettings& settings)
           {problem.name, method, e.mean, e.standard_error, solve_seconds, ms, std::move(note)});
     };
     auto start = std::chrono::steady_clock::now();
-    const pomdp::ExactValueIterationResult exact = pomdp::exact_value_iteration(
-        p,
-        problem.exact_horizon == 0
-            ? pomdp::ExactValueIterationOptions{.epsilon = settings.tiger_epsilon}
-            : pomdp::ExactValueIterationOptions{.horizon = problem.exact_horizon, .epsilon = 0.0});
+    pomdp::ExactValueIterationOptions exact_options{.horizon = problem.exact_horizon,
+                                                    .epsilon = 0.0};
+    if (problem.exact_horizon == 0) {
+      exact_options = {.epsilon = settings.tiger_epsilon};
+    } else if (problem.exact_horizon < 0) {  // a problem from a file
+      exact_options = {.horizon = 30, .epsilon = settings.tiger_epsilon, .max_vectors = 2000};
+    }
+    const pomdp::ExactValueIterationResult exact = pomdp::exact_value_iteration(p, exact_options);
     const double exact_seconds = seconds_since(start);
-    evaluate(problem.exact_horizon == 0 ? "exact" : fmt::format("exact, horizon {}", exact.horizon),
-             value_function_policy(exact.value), exact_seconds, settings.episodes,
-             fmt::format("{} vectors{}", exact.value.size(),
-                         problem.exact_horizon == 0 ? ", converged" : ""));
+    std::string exact_note = fmt::format("{} vectors", exact.value.size());
+    if (exact.converged) exact_note += ", converged";
+    if (exact.exploded) exact_note += ", more would not fit";
+    evaluate(exact.converged ? "exact" : fmt::format("exact, horizon {}", exact.horizon),
+             value_function_policy(exact.value), exact_seconds, settings.episodes, exact_note);
     start = std::chrono::steady_clock::now();
     const pomdp::PbviResult pb =
         pomdp::pbvi(p, {.expansions = problem.pbvi_expansions, .seed = settings.seed});
@@ -653,7 +660,8 @@ struct Settings {
   int mcts_iterations = 2000;
   double sensor_noise = 0.1;
   int maze_steps = 15;
-  std::string map_file;  // --map FILE: the maze section on this gridworld
+  std::string map_file;    // --map FILE: the maze section on this gridworld
+  std::string pomdp_file;  // --pomdp FILE: one more problem in the comparison
   int threads = 2;
 };
 
@@ -668,6 +676,8 @@ int run_lesson_pomdp(int argc, char** argv) {
   app.add_real("--sensor-noise", s.sensor_noise,
                "The maze: probability that each wall bit is read wrongly", 0.0, 0.5);
   app.add_count("--maze-steps", s.maze_steps, "The maze: steps of the traced walk", 1, 1000);
+  app.add_text("--pomdp", s.pomdp_file,
+               "Also compare the solvers on this .POMDP file (docs/pomdp-format.md)");
   app.add_text("--map", s.map_file,
                "The maze section on this gridworld map file, its walls sensed (see README)");
   app.add_count("--threads", s.threads, "Worker threads (the results do not depend on it)", 1, 256);
@@ -678,7 +688,7 @@ int run_lesson_pomdp(int argc, char** argv) {
     s.episodes = std::min(s.episodes, 10);
     s.mcts_iterations = std::min(s.mcts_iterations, 100);
     s.maze_steps = std::min(s.maze_steps, 4);
-    epsilon = 0.05;
+    epsilon = 1.0;  // a dozen backups: the smoke test's budget
   }
   const rl::pomdp::FinitePomdp tiger = rl::pomdp::tiger();
   // The maze, loaded and checked before anything is printed. QMDP needs γ < 1: a map without a
@@ -686,6 +696,15 @@ int run_lesson_pomdp(int argc, char** argv) {
   std::string gamma_note;
   rl::pomdp::GridworldPomdp maze_pomdp =
       rl::pomdp::wall_sensing_maze({.sensor_noise = s.sensor_noise});
+  std::vector<rl::pomdp::FinitePomdp> more;
+  if (!s.pomdp_file.empty()) {
+    more.push_back(rl::pomdp::load_pomdp(s.pomdp_file));
+    if (!(more.back().gamma() < 1.0)) {
+      rl::throw_invalid_option(fmt::format("--pomdp {}: gamma", s.pomdp_file),
+                               fmt::format("{}", more.back().gamma()),
+                               "[0, 1) (PBVI and QMDP need a discount)");
+    }
+  }
   if (!s.map_file.empty()) {
     const rl::mdp::FiniteMdp grid =
         rl::mdp::build_gridworld(rl::mdp::load_gridworld_map(s.map_file));
@@ -734,6 +753,7 @@ int run_lesson_pomdp(int argc, char** argv) {
                                                    .mcts_iterations = s.mcts_iterations,
                                                    .horizon = out.quick() ? 30 : 60,
                                                    .tiger_epsilon = epsilon,
+                                                   .more = more,
                                                    .maze_expansions = out.quick() ? 5 : 6,
                                                    .seed = out.seed(),
                                                    .threads = s.threads};

@@ -199,6 +199,10 @@ struct ComparisonSettings {
   double tiger_epsilon = 1e-7;
   int heaven_hell_exact_horizon = 7;  // the shortest plan that asks and reaches heaven
   int maze_exact_horizon = 3;
+  // More problems after the three (lesson-pomdp --pomdp FILE): exact value iteration runs to
+  // convergence, or to horizon 30, or until a cross-sum would exceed 2000 vectors; PBVI expands 8
+  // times.
+  std::vector<pomdp::FinitePomdp> more = {};
   int maze_expansions = 6;  // PBVI's on the maze (61 beliefs; 4 are too few, 10 give about 1000)
   std::uint64_t seed = 1;
   int threads = 2;

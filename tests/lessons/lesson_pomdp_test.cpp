@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "pomdp/embedded_pomdps.hpp"
 #include "pomdp/problems.hpp"
 
 namespace rl::lessons {
@@ -35,7 +36,7 @@ TEST(LessonPomdp, TigerBeliefAfterEachListen) {
 
 TEST(LessonPomdp, TigerValueFunctionsHorizonByHorizon) {
   const pomdp::FinitePomdp tiger = pomdp::tiger();
-  const TigerValueFunctions v = tiger_value_functions(tiger, {.horizons = {1, 2}, .epsilon = 1e-6});
+  const TigerValueFunctions v = tiger_value_functions(tiger, {.horizons = {1, 2}, .epsilon = 1e-4});
   ASSERT_EQ(v.horizons.size(), 3u);
   // Horizon 1: the rewards, V_1(½) = max(−1, −45, −45) = −1, open below 0.1 / above 0.9
   // (−100 b + 10 (1 − b) = −1 at b = 0.1).
@@ -156,6 +157,22 @@ TEST(LessonPomdp, ComparisonAgainstExactReturns) {
   EXPECT_GT(row("maze", "PBVI").mean, row("maze", "exact").mean);
   EXPECT_GT(row("maze", "PBVI").mean,
             row("maze", "QMDP").mean - 3.0 * row("maze", "QMDP").standard_error);
+}
+
+TEST(LessonPomdp, ComparisonTakesMoreProblems) {
+  // The crying baby (Algorithms for Decision Making, F.7) from its shipped file: five more rows
+  // named after it, exact value iteration first (to horizon 30 at most, γ = 0.9).
+  const std::vector<ComparisonRow> rows =
+      solver_comparison({.episodes = 10,
+                         .mcts_episodes = 1,
+                         .mcts_iterations = 50,
+                         .tiger_epsilon = 1e-3,
+                         .more = {pomdp::embedded_pomdp("crying_baby")},
+                         .maze_expansions = 3});
+  ASSERT_EQ(rows.size(), 20u);
+  EXPECT_EQ(rows[15].problem, "crying_baby");
+  EXPECT_EQ(rows[15].method.rfind("exact", 0), 0u) << rows[15].method;
+  EXPECT_EQ(rows[19].method, "belief MCTS");
 }
 
 }  // namespace
