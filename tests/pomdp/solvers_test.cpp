@@ -26,11 +26,13 @@ Belief left_belief(double p) {
 }
 
 // Tiger solved by exact value iteration to sup |V_t − V_{t−1}| ≤ 1e-7 (about 330 backups, 9 vectors
-// at the end), once for the tests that need it.
+// at the end). Each test runs in a process of its own, so one test checks the converged solution
+// and the others compare against its value at b = ½, 19.371368 (asserted there).
 const ExactValueIterationResult& converged_tiger() {
   static const ExactValueIterationResult r = exact_value_iteration(tiger(), {.epsilon = 1e-7});
   return r;
 }
+constexpr double kTigerValueAtHalf = 19.371368;
 
 // Each expected (α(left), α(right), action) has one vector in v within 1e-9, and nothing else.
 void expect_vectors(const ValueFunction& v, const std::vector<std::array<double, 3>>& expected) {
@@ -67,7 +69,7 @@ TEST(ExactValueIteration, TigerHorizonOneAndTwoByHand) {
                                 {9.05, -100.95, 2}});
 }
 
-TEST(ExactValueIteration, TigerConvergedValueAndThresholds) {
+TEST(ExactValueIteration, TigerConvergedValueThresholdsAndFixedPoint) {
   const FinitePomdp p = tiger();
   const ExactValueIterationResult& r = converged_tiger();
   ASSERT_TRUE(r.converged);
@@ -88,13 +90,9 @@ TEST(ExactValueIteration, TigerConvergedValueAndThresholds) {
   EXPECT_GT(t, 0.85);    // one listen (b = 0.85) is not enough to open
   EXPECT_LT(t, 0.9698);  // two consistent listens are
   EXPECT_LE(listen.dot(left_belief(t)), r.value.value(left_belief(t)) + 1e-9);
-}
-
-TEST(ExactValueIteration, FixedPointOfTheBackup) {
-  // The converged V is (nearly) a fixed point: one more backup moves it by at most ε γ/(1−γ)·…,
-  // here checked directly on a grid of beliefs.
-  const FinitePomdp p = tiger();
-  const ExactValueIterationResult& r = converged_tiger();
+  EXPECT_NEAR(r.value.value(left_belief(0.5)), kTigerValueAtHalf, 1e-5);
+  // The converged V is (nearly) a fixed point: one more backup moves it by at most about 1e-7,
+  // checked on a grid of beliefs.
   const ValueFunction next = exact_backup(p, r.value);
   for (int i = 0; i <= 20; ++i) {
     const Belief b = left_belief(i / 20.0);
@@ -121,11 +119,11 @@ TEST(ExactValueIteration, HeavenAndHellAsksThePriestAtHorizonSeven) {
 
 TEST(Pbvi, WithinOnePercentOfExactOnTiger) {
   const FinitePomdp p = tiger();
-  const double exact = converged_tiger().value.value(p.initial_belief());
+  const double exact = kTigerValueAtHalf;  // asserted in TigerConvergedValueThresholdsAndFixedPoint
   const PbviResult r = pbvi(p, {.expansions = 6, .backups = 500});
   const double v = r.value.value(p.initial_belief());
   EXPECT_NEAR(v, exact, 0.01 * std::abs(exact));
-  EXPECT_LE(v, exact + 1e-6);  // a lower bound
+  EXPECT_LE(v, exact + 1e-5);  // a lower bound
   EXPECT_GT(r.beliefs.size(), 1u);
 }
 
@@ -153,8 +151,7 @@ TEST(Qmdp, TigerByHandAndOptimistic) {
   EXPECT_NEAR(q.q(0, 1), 90.0, 1e-6);
   // At b = ½ it listens (189 > ½·200 + ½·90 = 145), and its value is far above the exact one.
   EXPECT_EQ(q.value.action(left_belief(0.5)), 0);
-  const double exact = converged_tiger().value.value(left_belief(0.5));
-  EXPECT_GT(q.value.value(left_belief(0.5)), exact);
+  EXPECT_GT(q.value.value(left_belief(0.5)), kTigerValueAtHalf);
   // It opens once ½·… : 200 b + 90 (1 − b) > 189, i.e. b(left) > 0.9.
   EXPECT_EQ(q.value.action(left_belief(0.899)), 0);
   EXPECT_EQ(q.value.action(left_belief(0.901)), 2);
