@@ -32,13 +32,13 @@ endfunction()
 # presets) it carries line tables only (-g1), not full debug information: a failing test still
 # gives file:line backtraces, the algorithms and lessons it tests keep -g, and the debug preset
 # has everything; -g1 compiles a test file about a quarter faster. Under the sanitizers it is
-# compiled without optimisation (-O0), about 40 % faster to compile, while the libraries and
-# lessons it runs stay at -O1. Every test target gets the same flags, so one precompiled header
+# compiled at -Og, about 25 % faster to compile than -O1 (and as fast to run as -O1 on the
+# network tests, where -O0 is slower), while the libraries and lessons it runs stay at -O1. Every test target gets the same flags, so one precompiled header
 # still serves them all.
 function(rl_target_test_code target)
   target_compile_options(${target} PRIVATE $<$<CONFIG:RelWithDebInfo>:-g1>)
   if(RL_SANITIZE)
-    target_compile_options(${target} PRIVATE -O0)
+    target_compile_options(${target} PRIVATE -Og)
   endif()
 endfunction()
 
