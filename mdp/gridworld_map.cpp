@@ -14,6 +14,8 @@
 
 #include <fmt/format.h>
 
+#include "core/text_file.hpp"
+
 namespace rl::mdp {
 
 // ---------------------------------------------------------------------------------------------
@@ -882,40 +884,8 @@ GridworldMap parse_gridworld_map(std::string_view text, std::string_view source_
   return MapParser(text, source_name).parse();
 }
 
-namespace {
-
-// A file that cannot be opened or read has no line or column: its message is "FILE: what", not
-// "FILE:0:0: what". It is still a ParseError at line 0, column 0.
-class UnreadableMapFile final : public ParseError {
- public:
-  UnreadableMapFile(const std::string& path, const std::string& what)
-      : ParseError(path, 0, 0, what), message_(path + ": " + what) {}
-  const char* what() const noexcept override { return message_.c_str(); }
-
- private:
-  std::string message_;
-};
-
-// " (No such file or directory)" from errno, or nothing when errno says nothing.
-std::string errno_reason(int error) {
-  if (error == 0) return "";
-  return " (" + std::generic_category().message(error) + ")";
-}
-
-}  // namespace
-
 GridworldMap load_gridworld_map(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw UnreadableMapFile(path, "this is a directory, not a map file");
-  }
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UnreadableMapFile(path, "cannot open the map file" + errno_reason(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw UnreadableMapFile(path, "cannot read the map file" + errno_reason(errno));
-  return parse_gridworld_map(text.str(), path);
+  return parse_gridworld_map(read_text_file(path, "map file"), path);
 }
 
 // ---------------------------------------------------------------------------------------------

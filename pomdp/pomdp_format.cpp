@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
+#include "core/text_file.hpp"
 
 namespace rl::pomdp {
 
@@ -998,23 +999,6 @@ class PomdpParser {
   std::vector<RewardEntry> rewards_;
 };
 
-// A file that cannot be opened or read has no line or column: its message is "PATH: what", not
-// "PATH:0:0: what". It is still a ParseError at line 0, column 0.
-class UnreadablePomdpFile final : public ParseError {
- public:
-  UnreadablePomdpFile(const std::string& path, const std::string& what)
-      : ParseError(path, 0, 0, what), message_(path + ": " + what) {}
-  const char* what() const noexcept override { return message_.c_str(); }
-
- private:
-  std::string message_;
-};
-
-std::string errno_reason(int error) {
-  if (error == 0) return "";
-  return " (" + std::generic_category().message(error) + ")";
-}
-
 // ---------------------------------------------------------------------------------------------
 // Writing
 
@@ -1063,18 +1047,7 @@ FinitePomdp parse_pomdp(std::string_view text, const std::string& name) {
 }
 
 FinitePomdp load_pomdp(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw UnreadablePomdpFile(path, "this is a directory, not a .POMDP file");
-  }
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UnreadablePomdpFile(path, "cannot open the .POMDP file" + errno_reason(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-    throw UnreadablePomdpFile(path, "cannot read the .POMDP file" + errno_reason(errno));
-  return parse_pomdp(text.str(), path);
+  return parse_pomdp(read_text_file(path, ".POMDP file"), path);
 }
 
 std::string write_pomdp(const FinitePomdp& pomdp) {
